@@ -1,0 +1,97 @@
+#pragma once
+// Damped-least-squares refinement on an exact chain, with joint limits, for a fixed number
+// of iterations: the numerical stage for arms with no closed form (G1), seeded by an
+// analytic solution of a nearby model. Work is bounded by `iterations`; no randomness.
+
+#include <array>
+#include <cstddef>
+
+#include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/ik_result.hpp"
+
+namespace teleop::kinematics {
+
+template <class S>
+struct DlsConfig {
+  int iterations;         ///< fixed upper bound on the work
+  S damping;              ///< lambda [m]: keeps steps bounded near singularities
+  S orientation_scale_m;  ///< weight of 1 rad of orientation error, as a length [m]
+  S max_step_rad;         ///< per-iteration joint step clamp [rad]
+};
+
+/// Position and orientation error of `q` against `target`.
+template <class S, std::size_t N>
+void pose_error(const ChainKinematics<S, N>& chain, const std::array<S, N>& q,
+                const math::Pose<S>& target, S& position_error_m,
+                S& orientation_error_rad) noexcept {
+  const math::Pose<S> x = chain.fk(q);
+  position_error_m = math::norm(math::Vec3<S>(target.translation - x.translation));
+  orientation_error_rad = math::rotation_angle_between(x.rotation, target.rotation);
+}
+
+/// Classifies a finished answer against the tolerances.
+template <class S>
+IkStatus classify(S position_error_m, S orientation_error_rad, const IkTolerance<S>& tol) noexcept {
+  if (position_error_m <= tol.position_m) {
+    return orientation_error_rad <= tol.orientation_rad ? IkStatus::kSolved
+                                                        : IkStatus::kOrientationUnreachable;
+  }
+  return IkStatus::kOutOfReach;
+}
+
+/// Refines `q` toward `target` (tool pose in the chain base frame). q stays inside the soft
+/// limits throughout; the result carries the final errors and status.
+template <class S, std::size_t N>
+IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                          std::array<S, N> q, const DlsConfig<S>& cfg,
+                          const IkTolerance<S>& tol) noexcept {
+  constexpr int kN = static_cast<int>(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    q[i] = math::clamp(q[i], chain.lower(i), chain.upper(i));
+  }
+  const S w = cfg.orientation_scale_m;
+  std::array<math::Pose<S>, N + 1> f{};
+  for (int it = 0; it < cfg.iterations; ++it) {
+    chain.frames(q, f);
+    const math::Vec3<S> p = f[N].translation;
+    const math::Vec3<S> ep = target.translation - p;
+    const math::Vec3<S> eo =
+        math::rotation_log(math::Mat3<S>(target.rotation * f[N].rotation.transpose()));
+    if (math::norm(ep) <= tol.position_m && math::norm(eo) <= tol.orientation_rad) {
+      break;
+    }
+    math::Mat<S, 6, kN> j;
+    for (int i = 0; i < kN; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const math::Vec3<S> z = f[ui].rotation * chain.axis(ui);
+      const math::Vec3<S> lin = z.cross(math::Vec3<S>(p - f[ui].translation));
+      j.template block<3, 1>(0, i) = lin;
+      j.template block<3, 1>(3, i) = z * w;
+    }
+    math::Vec<S, 6> e;
+    e.template head<3>() = ep;
+    e.template tail<3>() = eo * w;
+    math::Mat<S, 6, 6> a = j * j.transpose();
+    const S lambda2 = cfg.damping * cfg.damping;
+    for (int i = 0; i < 6; ++i) {
+      a(i, i) += lambda2;
+    }
+    math::Vec<S, 6> y;
+    if (!math::cholesky_solve<S, 6>(a, e, y)) {
+      break;
+    }
+    const math::Vec<S, kN> dq = j.transpose() * y;
+    for (int i = 0; i < kN; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const S step = math::clamp(dq(i), -cfg.max_step_rad, cfg.max_step_rad);
+      q[ui] = math::clamp(q[ui] + step, chain.lower(ui), chain.upper(ui));
+    }
+  }
+  IkResult<S, N> r;
+  r.q = q;
+  pose_error(chain, q, target, r.position_error_m, r.orientation_error_rad);
+  r.status = classify(r.position_error_m, r.orientation_error_rad, tol);
+  return r;
+}
+
+}  // namespace teleop::kinematics

@@ -1,0 +1,33 @@
+#pragma once
+// The answer every arm IK solver gives: joints that are always inside the soft limits, and
+// an explicit status that says how good they are.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace teleop::kinematics {
+
+enum class IkStatus : std::uint8_t {
+  kSolved = 0,                  ///< pose reached within the solver's tolerance
+  kOutOfReach = 1,              ///< position unreachable: q is the nearest reachable pose
+  kOrientationUnreachable = 2,  ///< position reached, orientation not within limits: nearest
+  kInvalidInput = 3,            ///< NaN/Inf or non-unit rotation: q is the previous joints
+};
+
+template <class S, std::size_t N>
+struct IkResult {
+  std::array<S, N> q{};  ///< [rad], inside the soft limits
+  IkStatus status = IkStatus::kInvalidInput;
+  S position_error_m = S(0);       ///< |p(FK(q)) - p_target| [m]
+  S orientation_error_rad = S(0);  ///< angle between R(FK(q)) and R_target [rad]
+};
+
+/// Tolerances a solver uses to call a pose solved.
+template <class S>
+struct IkTolerance {
+  S position_m;
+  S orientation_rad;
+};
+
+}  // namespace teleop::kinematics

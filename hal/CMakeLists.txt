@@ -1,0 +1,2 @@
+add_library(teleop_hal INTERFACE)
+target_link_libraries(teleop_hal INTERFACE teleop_firmware)

@@ -1,0 +1,36 @@
+#pragma once
+// One fixed-size record per tick: what the logs keep and what the study's measures are
+// computed from, so that a run on the robot and a simulated one are measured the same way.
+
+#include <array>
+#include <cstdint>
+
+#include "hal/command.hpp"
+
+namespace teleop::hal {
+
+/// Which components were active this tick (bitmask in TickRecord::active).
+/// Definitions of "active" per component: docs/measures.md.
+enum ActiveFlag : std::uint32_t {
+  kActiveHead = 1U << 0,
+  kActiveTorso = 1U << 1,
+  kActiveLeftArm = 1U << 2,
+  kActiveRightArm = 1U << 3,
+  kActiveBase = 1U << 4,
+};
+
+template <class S>
+struct TickRecord {
+  std::uint32_t tick = 0;
+  Command<S> command;
+  std::uint32_t active = 0;           ///< ActiveFlag bits
+  std::array<bool, 2> engaged{};      ///< arm clutch state [0] left [1] right
+  std::array<S, 2> extension_m{};     ///< arm extension [m]
+  std::array<S, 2> hand_speed_mps{};  ///< operator controller speed [m/s], robot frame
+  bool damping_active = false;
+  S min_obstacle_m = S(0);        ///< nearest scan return from the footprint [m]
+  std::uint32_t limits_hit = 0;   ///< LimitFlag bits
+  std::uint32_t input_flags = 0;  ///< InputFlag bits
+};
+
+}  // namespace teleop::hal
