@@ -1,0 +1,130 @@
+// active_flags(): each component's definition of "active", at and around its threshold.
+
+#include "firmware/measures/activity.hpp"
+
+#include <gtest/gtest.h>
+
+namespace teleop::measures {
+namespace {
+
+using Cmd = hal::Command<double>;
+constexpr double kPeriodS = 0.002;  // 500 Hz
+
+ActivityThresholds<double> thresholds() {
+  return make_activity_thresholds(ActivityParams<double>{}, kPeriodS);
+}
+
+std::uint32_t flags(const Cmd& prev, const Cmd& cur, std::array<bool, 2> engaged = {false, false},
+                    double torso_measured_m = 0.0) {
+  return active_flags(prev, cur, engaged, torso_measured_m, thresholds());
+}
+
+TEST(ActivityThresholds, ScaleRatesByPeriod) {
+  const auto t = thresholds();
+  EXPECT_DOUBLE_EQ(t.head_step_rad, 0.05 * kPeriodS);
+  EXPECT_DOUBLE_EQ(t.torso_step_m, 0.001 * kPeriodS);
+  EXPECT_DOUBLE_EQ(t.torso_tracking_m, 0.002);
+  EXPECT_DOUBLE_EQ(t.arm_step_rad, 0.05 * kPeriodS);
+  EXPECT_DOUBLE_EQ(t.base_speed_sq_m2ps2, 0.005 * 0.005);
+  EXPECT_DOUBLE_EQ(t.base_yaw_rate_radps, 0.01);
+}
+
+TEST(Activity, NothingActive_WhenCommandUnchanged) {
+  Cmd c;
+  c.head_pan_tilt_rad = {0.3, -0.2};
+  c.arm_q_rad[0] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+  c.torso_lift_m = 0.1;
+  EXPECT_EQ(flags(c, c, {true, true}, 0.1), 0U);
+}
+
+TEST(Activity, Head_WhenPanOrTiltStepsAboveThreshold) {
+  const double eps = thresholds().head_step_rad;
+  Cmd prev;
+  Cmd pan = prev;
+  pan.head_pan_tilt_rad[0] = 1.5 * eps;
+  Cmd tilt = prev;
+  tilt.head_pan_tilt_rad[1] = -1.5 * eps;
+  Cmd below = prev;
+  below.head_pan_tilt_rad = {0.5 * eps, -0.5 * eps};
+  EXPECT_EQ(flags(prev, pan), hal::kActiveHead);
+  EXPECT_EQ(flags(prev, tilt), hal::kActiveHead);
+  EXPECT_EQ(flags(prev, below), 0U);
+}
+
+TEST(Activity, Torso_WhenTargetStepsOrStillTravelling) {
+  Cmd prev;
+  prev.torso_lift_m = 0.10;
+  Cmd step = prev;
+  step.torso_lift_m = 0.15;
+  // Target stepped this tick.
+  EXPECT_EQ(flags(prev, step, {false, false}, 0.10), hal::kActiveTorso);
+  // Target held, but the lift is 1 cm short of it: still travelling.
+  EXPECT_EQ(flags(step, step, {false, false}, 0.14), hal::kActiveTorso);
+  // Target held and reached within the 2 mm tracking tolerance.
+  EXPECT_EQ(flags(step, step, {false, false}, 0.149), 0U);
+}
+
+TEST(Activity, Arm_OnlyWhenEngagedAndJointMoves) {
+  const double eps = thresholds().arm_step_rad;
+  Cmd prev;
+  Cmd moved = prev;
+  moved.arm_q_rad[1][6] = 2.0 * eps;  // right wrist
+  EXPECT_EQ(flags(prev, moved, {false, true}), hal::kActiveRightArm);
+  EXPECT_EQ(flags(prev, moved, {true, false}), 0U) << "paused arm (e.g. homing) is not active";
+  Cmd left = prev;
+  left.arm_q_rad[0][0] = -2.0 * eps;
+  EXPECT_EQ(flags(prev, left, {true, true}), hal::kActiveLeftArm);
+  Cmd tiny = prev;
+  tiny.arm_q_rad[0][3] = 0.5 * eps;
+  EXPECT_EQ(flags(prev, tiny, {true, true}), 0U);
+}
+
+TEST(Activity, Arm_WhenEngagedGripperToggles) {
+  Cmd prev;
+  Cmd closed = prev;
+  closed.gripper_closed[0] = true;
+  EXPECT_EQ(flags(prev, closed, {true, false}), hal::kActiveLeftArm);
+  EXPECT_EQ(flags(prev, closed, {false, false}), 0U);
+}
+
+TEST(Activity, Base_WhenTwistAboveThreshold) {
+  Cmd prev;
+  Cmd c = prev;
+  c.base.vx_mps = 0.003;
+  c.base.vy_mps = 0.003;  // |v| = 0.00424 < 0.005
+  EXPECT_EQ(flags(prev, c), 0U);
+  c.base.vy_mps = 0.004;  // |v| = 0.005 exactly: not strictly above
+  EXPECT_EQ(flags(prev, c), 0U);
+  c.base.vy_mps = 0.0041;
+  EXPECT_EQ(flags(prev, c), hal::kActiveBase);
+  Cmd yaw = prev;
+  yaw.base.wz_radps = -0.02;
+  EXPECT_EQ(flags(prev, yaw), hal::kActiveBase);
+  // A constant non-zero twist stays active: the operator is holding the pad.
+  EXPECT_EQ(flags(yaw, yaw), hal::kActiveBase);
+}
+
+TEST(Activity, AllComponents_Together) {
+  Cmd prev;
+  Cmd c;
+  c.head_pan_tilt_rad = {0.01, 0.0};
+  c.torso_lift_m = 0.05;
+  c.arm_q_rad[0][2] = 0.01;
+  c.arm_q_rad[1][2] = 0.01;
+  c.base.vx_mps = 0.1;
+  EXPECT_EQ(flags(prev, c, {true, true}, 0.0), hal::kActiveHead | hal::kActiveTorso |
+                                                   hal::kActiveLeftArm | hal::kActiveRightArm |
+                                                   hal::kActiveBase);
+}
+
+TEST(Activity, FloatInstantiation_MatchesDouble) {
+  hal::Command<float> prev;
+  hal::Command<float> c;
+  c.head_pan_tilt_rad[0] = 0.001F;  // 0.5 rad/s at 500 Hz
+  c.base.wz_radps = 0.005F;         // below 0.01 rad/s
+  const auto t = make_activity_thresholds(ActivityParams<float>{}, 0.002F);
+  EXPECT_EQ(active_flags(prev, c, {false, false}, 0.0F, t), hal::kActiveHead);
+}
+
+}  // namespace
+}  // namespace teleop::measures

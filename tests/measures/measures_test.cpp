@@ -1,0 +1,259 @@
+// MeasuresAccumulator on hand-built tick-record sequences with known answers.
+
+#include "firmware/measures/measures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <initializer_list>
+#include <limits>
+#include <set>
+#include <string_view>
+
+namespace teleop::measures {
+namespace {
+
+using Rec = hal::TickRecord<double>;
+constexpr double kPeriodS = 0.01;  // 100 Hz: round numbers of seconds
+
+/// A record with the given active bits, far from obstacles, nothing else raised.
+Rec rec(std::uint32_t active) {
+  Rec r;
+  r.active = active;
+  r.min_obstacle_m = 5.0;
+  return r;
+}
+
+Measures run(std::initializer_list<Rec> records) {
+  MeasuresAccumulator<double> acc(kPeriodS);
+  for (const Rec& r : records) {
+    acc.add(r);
+  }
+  return acc.result();
+}
+
+constexpr std::uint32_t kHead = hal::kActiveHead;
+constexpr std::uint32_t kTorso = hal::kActiveTorso;
+constexpr std::uint32_t kLeft = hal::kActiveLeftArm;
+constexpr std::uint32_t kRight = hal::kActiveRightArm;
+constexpr std::uint32_t kBase = hal::kActiveBase;
+constexpr std::uint32_t kAll = kHead | kTorso | kLeft | kRight | kBase;
+
+TEST(Measures, AllZero_WhenEmpty) {
+  const Measures m = MeasuresAccumulator<double>(kPeriodS).result();
+  for (const MeasureField& f : kMeasureFields) {
+    EXPECT_EQ(measure_value(m, f), 0.0) << f.name;
+  }
+}
+
+TEST(Measures, OneIdleTick_IsOneDiscontinuationEpisode) {
+  const Measures m = run({rec(0)});
+  EXPECT_EQ(m.ticks, 1U);
+  EXPECT_DOUBLE_EQ(m.run_s, 0.01);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.01);
+  EXPECT_EQ(m.discontinuation_episodes, 1U);
+  EXPECT_DOUBLE_EQ(m.discontinuation_longest_s, 0.01);
+  EXPECT_EQ(m.any_active_s, 0.0);
+}
+
+TEST(Measures, AllActive_EveryActivationAndPairEqualsRunTime) {
+  MeasuresAccumulator<double> acc(kPeriodS);
+  for (int i = 0; i < 250; ++i) {
+    acc.add(rec(kAll));
+  }
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.run_s, 2.5);
+  for (double v : {m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s,
+                   m.any_arm_active_s, m.base_active_s, m.any_active_s, m.head_arm_s, m.head_base_s,
+                   m.torso_arm_s, m.base_arm_s, m.bimanual_s, m.coordinated_s}) {
+    EXPECT_DOUBLE_EQ(v, 2.5);
+  }
+  EXPECT_EQ(m.discontinuation_s, 0.0);
+  EXPECT_EQ(m.discontinuation_episodes, 0U);
+}
+
+TEST(Measures, Alternating_HalfActiveAndOneEpisodePerIdleTick) {
+  MeasuresAccumulator<double> acc(kPeriodS);
+  for (int i = 0; i < 10; ++i) {
+    acc.add(rec(i % 2 == 0 ? kHead : 0U));  // head, idle, head, idle, ...
+  }
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.head_active_s, 0.05);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.05);
+  EXPECT_EQ(m.discontinuation_episodes, 5U);
+  EXPECT_DOUBLE_EQ(m.discontinuation_longest_s, 0.01);
+  EXPECT_EQ(m.coordinated_s, 0.0);
+}
+
+TEST(Measures, CoordinatedPairs_CountOnlyTicksWithBothActive) {
+  // tick: 0 head+left, 1 head+base, 2 torso+right, 3 base+left+right, 4 head+torso,
+  //       5 torso+base, 6 head, 7 idle
+  const Measures m = run({rec(kHead | kLeft), rec(kHead | kBase), rec(kTorso | kRight),
+                          rec(kBase | kLeft | kRight), rec(kHead | kTorso), rec(kTorso | kBase),
+                          rec(kHead), rec(0)});
+  EXPECT_DOUBLE_EQ(m.head_active_s, 0.04);   // 0 1 4 6
+  EXPECT_DOUBLE_EQ(m.torso_active_s, 0.03);  // 2 4 5
+  EXPECT_DOUBLE_EQ(m.left_arm_active_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.right_arm_active_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.any_arm_active_s, 0.03);  // 0 2 3
+  EXPECT_DOUBLE_EQ(m.base_active_s, 0.03);     // 1 3 5
+  EXPECT_DOUBLE_EQ(m.any_active_s, 0.07);
+  EXPECT_DOUBLE_EQ(m.head_arm_s, 0.01);   // 0
+  EXPECT_DOUBLE_EQ(m.head_base_s, 0.01);  // 1
+  EXPECT_DOUBLE_EQ(m.torso_arm_s, 0.01);  // 2
+  EXPECT_DOUBLE_EQ(m.base_arm_s, 0.01);   // 3
+  EXPECT_DOUBLE_EQ(m.bimanual_s, 0.01);   // 3
+  // head-torso (4) and torso-base (5) are not among the paper's four pairs.
+  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.04);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.01);
+}
+
+TEST(Measures, Discontinuation_EpisodesAndLongest) {
+  // idle x2, base, idle x3, base, idle x1
+  const Measures m = run({rec(0), rec(0), rec(kBase), rec(0), rec(0), rec(0), rec(kBase), rec(0)});
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.06);
+  EXPECT_EQ(m.discontinuation_episodes, 3U);
+  EXPECT_DOUBLE_EQ(m.discontinuation_longest_s, 0.03);
+}
+
+TEST(Measures, InputSpeed_MeanMaxAndEngagedMean) {
+  Rec a = rec(0);
+  a.hand_speed_mps = {0.2, 0.4};
+  a.engaged = {true, false};
+  Rec b = rec(0);
+  b.hand_speed_mps = {0.6, 0.0};
+  b.engaged = {true, true};
+  Rec lost = rec(0);
+  lost.hand_speed_mps = {9.0, 9.0};  // stale values from a dead link: left out
+  lost.input_flags = hal::kInputLost;
+  const Measures m = run({a, b, lost});
+  EXPECT_DOUBLE_EQ(m.input_speed_mean_mps, (0.2 + 0.4 + 0.6 + 0.0) / 4.0);
+  EXPECT_DOUBLE_EQ(m.input_speed_max_mps, 0.6);
+  EXPECT_DOUBLE_EQ(m.input_speed_engaged_mean_mps, (0.2 + 0.6 + 0.0) / 3.0);
+  EXPECT_DOUBLE_EQ(m.input_lost_s, 0.01);
+}
+
+TEST(Measures, InputSpeed_IgnoresNonFiniteAndNegativeSamples) {
+  Rec r = rec(0);
+  r.hand_speed_mps = {std::numeric_limits<double>::quiet_NaN(), -1.0};
+  Rec ok = rec(0);
+  ok.hand_speed_mps = {0.3, 0.1};
+  const Measures m = run({r, ok});
+  EXPECT_DOUBLE_EQ(m.input_speed_mean_mps, 0.2);
+  EXPECT_DOUBLE_EQ(m.input_speed_max_mps, 0.3);
+  EXPECT_EQ(m.input_speed_engaged_mean_mps, 0.0);
+}
+
+TEST(Measures, NearObstacle_StrictlyBelowTenCentimetres_WithEpisodes) {
+  auto at = [](double d) {
+    Rec r = rec(0);
+    r.min_obstacle_m = d;
+    return r;
+  };
+  // near: 0.05, 0.0999 | 0.1 is not near | 0.0 (contact) near | NaN and -1 (no data) not
+  const Measures m = run({at(0.5), at(0.05), at(0.0999), at(0.1), at(0.0), at(0.5),
+                          at(std::numeric_limits<double>::quiet_NaN()), at(-1.0), at(0.02)});
+  EXPECT_EQ(m.near_obstacle_ticks, 4U);
+  EXPECT_DOUBLE_EQ(m.near_obstacle_s, 0.04);
+  EXPECT_EQ(m.near_obstacle_episodes, 3U);
+}
+
+TEST(Measures, NearObstacle_DistanceIsAParameter) {
+  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5});
+  Rec r = rec(0);
+  r.min_obstacle_m = 0.3;
+  acc.add(r);
+  EXPECT_EQ(acc.result().near_obstacle_ticks, 1U);
+}
+
+TEST(Measures, Limits_ArmLengthHeadPanTilt) {
+  auto lim = [](std::uint32_t bits) {
+    Rec r = rec(0);
+    r.limits_hit = bits;
+    return r;
+  };
+  const Measures m =
+      run({lim(hal::kLimitLeftArmExtension),
+           lim(hal::kLimitLeftArmExtension | hal::kLimitRightArmExtension),
+           lim(hal::kLimitRightArmExtension | hal::kLimitHeadPan), lim(hal::kLimitHeadPan),
+           lim(hal::kLimitHeadTilt), lim(hal::kLimitLeftArmReach | hal::kLimitTorso)});
+  EXPECT_DOUBLE_EQ(m.left_arm_length_limit_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.right_arm_length_limit_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.arm_length_limit_s, 0.03);
+  EXPECT_DOUBLE_EQ(m.head_pan_limit_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.head_tilt_limit_s, 0.01);
+}
+
+TEST(Measures, DampingAndInputLost) {
+  Rec d = rec(kBase);
+  d.damping_active = true;
+  Rec l = rec(0);
+  l.input_flags = hal::kInputLost | hal::kInputInvalidHead;
+  Rec other = rec(0);
+  other.input_flags = hal::kInputInvalidPads;
+  const Measures m = run({d, d, l, other});
+  EXPECT_DOUBLE_EQ(m.damping_s, 0.02);
+  EXPECT_DOUBLE_EQ(m.input_lost_s, 0.01);
+}
+
+TEST(Measures, Reset_ForgetsRecordsKeepsPeriodAndParams) {
+  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5});
+  acc.add(rec(kAll));
+  acc.reset();
+  EXPECT_EQ(acc.result().ticks, 0U);
+  Rec r = rec(0);
+  r.min_obstacle_m = 0.3;
+  acc.add(r);
+  EXPECT_DOUBLE_EQ(acc.result().run_s, kPeriodS);
+  EXPECT_EQ(acc.result().near_obstacle_ticks, 1U);
+}
+
+TEST(Measures, LongRun_FloatScalar_ExactTimes) {
+  // A long float run: times come from integer tick counts, so they stay exact.
+  const char* env = std::getenv("TELEOP_TEST_SCALE");
+  const long scale = env != nullptr ? std::atol(env) : 1;
+  const std::uint32_t n = static_cast<std::uint32_t>(150000 * (scale > 0 ? scale : 1));
+  MeasuresAccumulator<float> acc(0.002F);
+  hal::TickRecord<float> r;
+  r.min_obstacle_m = 1.0F;
+  r.hand_speed_mps = {0.1F, 0.3F};
+  for (std::uint32_t i = 0; i < n; ++i) {
+    r.active = (i % 3 == 0) ? kBase | kLeft : 0U;
+    acc.add(r);
+  }
+  const Measures m = acc.result();
+  const double period = static_cast<double>(0.002F);
+  EXPECT_EQ(m.ticks, n);
+  EXPECT_DOUBLE_EQ(m.base_arm_s, static_cast<double>((n + 2) / 3) * period);
+  EXPECT_NEAR(m.input_speed_mean_mps, 0.2, 1e-6);
+  EXPECT_EQ(m.discontinuation_episodes, n / 3);
+}
+
+TEST(MeasureTable, NamesUniqueAndEveryEntryHasOneField) {
+  std::set<std::string_view> names;
+  for (const MeasureField& f : kMeasureFields) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_FALSE(f.unit.empty()) << f.name;
+    EXPECT_NE(f.kind == MeasureKind::kReal, f.real == nullptr) << f.name;
+    EXPECT_NE(f.kind == MeasureKind::kCount, f.count == nullptr) << f.name;
+  }
+  EXPECT_EQ(kMeasureFields.size(), 31U);
+}
+
+TEST(MeasureTable, FindAndReadByName) {
+  Measures m;
+  m.head_arm_s = 1.25;
+  m.near_obstacle_episodes = 7;
+  const MeasureField* f = find_measure("head_arm_s");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->unit, "s");
+  EXPECT_EQ(measure_value(m, *f), 1.25);
+  const MeasureField* e = find_measure("near_obstacle_episodes");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(measure_value(m, *e), 7.0);
+  EXPECT_EQ(find_measure("no_such_measure"), nullptr);
+  static_assert(find_measure("coordinated_s") != nullptr);
+}
+
+}  // namespace
+}  // namespace teleop::measures
