@@ -1,4 +1,8 @@
-find_package(GTest REQUIRED)
+if(TELEOP_GTEST_FROM_SOURCE)
+  include(${PROJECT_SOURCE_DIR}/cmake/gtest_from_source.cmake)  # cross builds (aarch64)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # teleop_add_test(<name> SOURCES <files...> [LIBS <libs...>] [EMBEDDED])
@@ -19,7 +23,12 @@ function(teleop_add_test name)
 endfunction()
 
 # Each area owns its own folder and CMakeLists.txt.
-foreach(area math kinematics fixed_point control measures protocol hal host_sim targets)
+set(teleop_test_areas math kinematics fixed_point control measures protocol hal host_sim targets)
+if(CMAKE_CROSSCOMPILING)
+  # Cross builds test the firmware (and the target trace); host_sim needs Box2D.
+  set(teleop_test_areas math kinematics fixed_point control measures protocol targets)
+endif()
+foreach(area ${teleop_test_areas})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
