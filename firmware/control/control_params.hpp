@@ -33,16 +33,16 @@ struct ControlParams {
   double tick_rate_hz = 500.0;  ///< fixed tick rate; the period is 1 / rate [Hz]
 
   // Input devices.
-  double analog_press_on = 0.6;   ///< Quest grip/trigger: pressed above this [0, 1]
-  double analog_press_off = 0.4;  ///< Quest grip/trigger: released below this [0, 1]
-  double stick_press_on = 0.6;    ///< Quest stick: "pressed" above this deflection [0, 1]
-  double stick_press_off = 0.4;   ///< Quest stick: released below this deflection [0, 1]
-  double binary_threshold = 0.5;  ///< Vive grip/trigger (0 or 1 on the wire) [0, 1]
+  double analog_press_on = 0.6;           ///< Quest grip/trigger: pressed above this [0, 1]
+  double analog_press_off = 0.4;          ///< Quest grip/trigger: released below this [0, 1]
+  double stick_press_on = 0.6;            ///< Quest stick: "pressed" above this deflection [0, 1]
+  double stick_press_off = 0.4;           ///< Quest stick: released below this deflection [0, 1]
+  double binary_threshold = 0.5;          ///< Vive grip/trigger (0 or 1 on the wire) [0, 1]
   bool vive_base_pad_needs_click = true;  ///< Vive left pad drives the base only while clicked
 
   // Input health.
-  double input_timeout_s = 0.1;      ///< no new sample for longer than this: link lost [s]
-  double tracking_jump_m = 0.10;     ///< a tracked pose moving more in one sample: lost [m]
+  double input_timeout_s = 0.1;        ///< no new sample for longer than this: link lost [s]
+  double tracking_jump_m = 0.10;       ///< a tracked pose moving more in one sample: lost [m]
   double quaternion_tolerance = 1e-3;  ///< |(|q|^2 - 1)| allowed before a quaternion is invalid
 
   // Head.
@@ -51,18 +51,18 @@ struct ControlParams {
 
   // Arms.
   ClutchMode clutch = ClutchMode::kToggle;
-  double arm_motion_scale = 1.0;         ///< hand motion = scale * controller motion
-  double arm_velocity_scale = 1.0;       ///< joint speed cap = scale * URDF max velocity
+  double arm_motion_scale = 1.0;                    ///< hand motion = scale * controller motion
+  double arm_velocity_scale = 1.0;                  ///< joint speed cap = scale * URDF max velocity
   double arm_max_ik_jump_rad = 1.0471975511965976;  ///< IK answer jumping more: rejected [rad]
-  double home_velocity_scale = 0.5;      ///< homing joint speed = scale * max velocity
+  double home_velocity_scale = 0.5;                 ///< homing joint speed = scale * max velocity
   ExtensionMeasure extension_measure = ExtensionMeasure::kEuclidean;
-  double delta_arm_m = 0.7;              ///< extension warning and damping threshold (Table I)
+  double delta_arm_m = 0.7;                   ///< extension warning and damping threshold (Table I)
   double joint_limit_flag_margin_rad = 1e-3;  ///< within this of a soft limit: limit flag
 
   // Torso.
-  double torso_step_m = 0.05;             ///< Delta z per press (Table I)
-  double torso_repeat_interval_s = 0.0;   ///< > 0: repeat a held press at this interval [s]
-  double delta_torso_m = 0.5;             ///< damping threshold on the lift joint [m]
+  double torso_step_m = 0.05;            ///< Delta z per press (Table I)
+  double torso_repeat_interval_s = 0.0;  ///< > 0: repeat a held press at this interval [s]
+  double delta_torso_m = 0.5;            ///< damping threshold on the lift joint [m]
 
   // Pads.
   double pad_margin = 0.2;       ///< right pad: dominant axis must lead by this [pad units]

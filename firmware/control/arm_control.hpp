@@ -1,0 +1,263 @@
+#pragma once
+// One arm (free-form), Algorithm 1's inner loop: clutch (toggle or hold), control origin
+// reset on engage, relative controller motion mapped to the hand target, IK, extension
+// warning, gripper while engaged, menu homing; then the safety envelope (soft limits,
+// per-joint velocity limits, IK jump rejection) and tracking-loss handling.
+
+#include <array>
+#include <cstdint>
+
+#include "firmware/control/control_params.hpp"
+#include "firmware/control/input_mapping.hpp"
+#include "firmware/kinematics/ik_result.hpp"
+#include "firmware/robots/robot_spec.hpp"
+#include "hal/status.hpp"
+
+namespace teleop::control {
+
+template <class S>
+using ArmJoints = std::array<S, robots::kArmJoints>;
+
+template <class S>
+struct ArmIn {
+  MappedHand<S> hand;
+  bool link_alive = false;  ///< false: hold, pause, re-engage needed
+};
+
+/// Per-arm flags, in side-neutral form; Core maps them to the left/right LimitFlag bits.
+struct ArmFlags {
+  bool joint_limit = false;    ///< a command sits at a soft limit
+  bool reach = false;          ///< IK out of reach / orientation unreachable / rejected
+  bool extension = false;      ///< extension above delta_arm
+  bool velocity = false;       ///< a joint step was rate limited
+  bool invalid_pose = false;   ///< NaN/Inf or non-unit quaternion
+  bool tracking_lost = false;  ///< untracked or jumped this tick
+};
+
+template <class S>
+struct ArmOut {
+  ArmJoints<S> q_rad{};
+  bool gripper_closed = false;
+  bool engaged = false;
+  bool homing = false;
+  S extension_m = S(0);
+  kinematics::IkStatus ik_status = kinematics::IkStatus::kSolved;
+  ArmFlags flags{};
+};
+
+/// Ik: a solver with solve(target_in_torso_link, q_prev) and chain() (the analytic solvers
+/// and DlsArmIk share this API).
+template <class S, class Ik>
+class ArmController {
+ public:
+  ArmController(const robots::RobotSpec& spec, std::size_t side, const ControlParams& p,
+                double period_s) noexcept
+      : ik_(spec.arms[side]),
+        hold_mode_(p.clutch == ClutchMode::kHold),
+        forward_extension_(p.extension_measure == ExtensionMeasure::kForward),
+        scale_(math::from_double<S>(p.arm_motion_scale)),
+        jump_m_(math::from_double<S>(p.tracking_jump_m)),
+        ik_jump_(math::from_double<S>(p.arm_max_ik_jump_rad)),
+        delta_arm_(math::from_double<S>(p.delta_arm_m)),
+        limit_margin_(math::from_double<S>(p.joint_limit_flag_margin_rad)),
+        mount_(math::pose_from_origin<S>(spec.arms[side].joints[0].origin).translation),
+        torso_rot_(math::pose_from_origin<S>(spec.torso.lift_origin).rotation) {
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      const auto& js = spec.arms[side].joints[j];
+      max_step_[j] = math::from_double<S>(js.max_velocity_radps * p.arm_velocity_scale * period_s);
+      home_step_[j] =
+          math::from_double<S>(js.max_velocity_radps * p.home_velocity_scale * period_s);
+      home_[j] = math::clamp(math::from_double<S>(spec.home_q_rad[side][j]), ik_.chain().lower(j),
+                             ik_.chain().upper(j));
+    }
+  }
+
+  /// Starts holding the measured joints (clamped into the soft limits): no motion at start.
+  void reset(const ArmJoints<S>& measured, bool gripper_closed) noexcept {
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      q_[j] = math::clamp(measured[j], ik_.chain().lower(j), ik_.chain().upper(j));
+    }
+    gripper_closed_ = gripper_closed;
+    engaged_ = false;
+    homing_ = false;
+  }
+
+  ArmOut<S> step(const ArmIn<S>& in) noexcept {
+    ArmOut<S> out;
+    const MappedHand<S>& h = in.hand;
+    bool engage_now = false;
+    if (!in.link_alive) {
+      pause();
+      homing_ = false;
+    } else {
+      // Tracking: invalid, untracked or a jump larger than jump_m_ in one tick is a loss.
+      const bool usable = h.pose.usable();
+      bool jumped = false;
+      if (usable) {
+        if (has_last_ && jump_m_ < math::norm(math::Vec3<S>(h.pose.pose.translation - last_p_))) {
+          jumped = true;
+        }
+        last_p_ = h.pose.pose.translation;
+        has_last_ = true;
+      } else {
+        has_last_ = false;
+      }
+      out.flags.invalid_pose = !h.pose.valid;
+      out.flags.tracking_lost = !usable || jumped;
+      const bool lost = out.flags.tracking_lost;
+      if (lost) {
+        pause();
+      }
+      // Menu: edge starts homing (and pauses, so the arm does not fight the operator).
+      if (h.menu && !prev_menu_) {
+        homing_ = true;
+        pause();
+      }
+      // Clutch.
+      if (hold_mode_) {
+        if (!h.grip) {
+          need_release_ = false;
+        }
+        const bool want = h.grip && !need_release_ && !lost;
+        if (want && !engaged_) {
+          engage_now = true;
+        } else if (!want && engaged_) {
+          pause();
+        }
+      } else if (h.grip && !prev_grip_) {
+        if (engaged_) {
+          pause();
+        } else if (!lost) {
+          engage_now = true;
+        }
+      }
+      if (engage_now) {
+        // Reset the control origin: the hand target starts exactly at the current command,
+        // so engaging never moves the arm (no IK this tick).
+        engaged_ = true;
+        homing_ = false;
+        origin_c_ = h.pose.pose;
+        origin_e_ = ik_.chain().fk(q_);
+      } else if (engaged_) {
+        track(h.pose.pose, out);
+      }
+      if (engaged_) {
+        gripper_closed_ = h.trigger;  // while paused the gripper keeps its state
+      }
+      prev_grip_ = h.grip;
+      prev_menu_ = h.menu;
+    }
+    if (homing_) {
+      home_step(out);
+    }
+    out.q_rad = q_;
+    out.gripper_closed = gripper_closed_;
+    out.engaged = engaged_;
+    out.homing = homing_;
+    out.extension_m = extension(q_);
+    out.flags.extension = delta_arm_ < out.extension_m;
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      if (!(ik_.chain().lower(j) + limit_margin_ < q_[j]) ||
+          !(q_[j] < ik_.chain().upper(j) - limit_margin_)) {
+        out.flags.joint_limit = true;
+      }
+    }
+    return out;
+  }
+
+  /// Arm extension [m] of joints q: from the arm_1 mount to the grasping point, Euclidean
+  /// or its forward (torso +x) component, as the profile says.
+  S extension(const ArmJoints<S>& q) const noexcept {
+    const math::Vec3<S> d = ik_.chain().fk(q).translation - mount_;
+    return forward_extension_ ? d.x() : math::norm(d);
+  }
+
+  const Ik& ik() const noexcept { return ik_; }
+  const ArmJoints<S>& home() const noexcept { return home_; }
+  const ArmJoints<S>& command() const noexcept { return q_; }
+  bool engaged() const noexcept { return engaged_; }
+  bool homing() const noexcept { return homing_; }
+
+ private:
+  void pause() noexcept {
+    if (engaged_ && hold_mode_) {
+      need_release_ = true;  // dead-man: a held grip must be released and pressed again
+    }
+    engaged_ = false;
+  }
+
+  /// Target = origin hand pose moved by the controller's motion since engage (scaled),
+  /// the motion measured in the base frame and expressed in the torso link.
+  void track(const math::Pose<S>& c, ArmOut<S>& out) noexcept {
+    const math::Vec3<S> dp_base = (c.translation - origin_c_.translation) * scale_;
+    const math::Mat3<S> dr_base = c.rotation * origin_c_.rotation.transpose();
+    math::Pose<S> target;
+    target.translation = origin_e_.translation + torso_rot_.transpose() * dp_base;
+    target.rotation = torso_rot_.transpose() * dr_base * torso_rot_ * origin_e_.rotation;
+    const auto r = ik_.solve(target, q_);
+    out.ik_status = r.status;
+    if (r.status == kinematics::IkStatus::kInvalidInput) {
+      out.flags.reach = true;
+      return;
+    }
+    if (r.status != kinematics::IkStatus::kSolved) {
+      out.flags.reach = true;
+    }
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      if (ik_jump_ < math::abs(r.q[j] - q_[j]) || !math::isfinite(r.q[j])) {
+        out.flags.reach = true;  // a branch switch: hold the last valid solution
+        return;
+      }
+    }
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      const S d = r.q[j] - q_[j];
+      const S dc = math::clamp(d, -max_step_[j], max_step_[j]);
+      if (dc != d) {
+        out.flags.velocity = true;
+      }
+      q_[j] = math::clamp(q_[j] + dc, ik_.chain().lower(j), ik_.chain().upper(j));
+    }
+  }
+
+  /// One tick along the straight joint-space line to home: the slowest joint (relative to
+  /// its homing speed) sets the pace, so all joints arrive together and none exceeds its
+  /// speed. Ends exactly at home.
+  void home_step(ArmOut<S>& out) noexcept {
+    S ratio = S(0);
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      ratio = math::max(ratio, math::abs(home_[j] - q_[j]) / home_step_[j]);
+    }
+    if (!(S(1) < ratio)) {
+      q_ = home_;
+      homing_ = false;
+      return;
+    }
+    for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
+      q_[j] += (home_[j] - q_[j]) / ratio;
+    }
+    (void)out;
+  }
+
+  Ik ik_;
+  bool hold_mode_;
+  bool forward_extension_;
+  S scale_, jump_m_, ik_jump_, delta_arm_, limit_margin_;
+  math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
+  math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
+  ArmJoints<S> max_step_{};  ///< [rad] per tick
+  ArmJoints<S> home_step_{};
+  ArmJoints<S> home_{};
+  ArmJoints<S> q_{};
+  bool gripper_closed_ = false;
+  bool engaged_ = false;
+  bool homing_ = false;
+  bool need_release_ = false;
+  bool prev_grip_ = false;
+  bool prev_menu_ = false;
+  bool has_last_ = false;
+  math::Vec3<S> last_p_ = math::Vec3<S>::Zero();
+  math::Pose<S> origin_c_{};
+  math::Pose<S> origin_e_{};
+};
+
+}  // namespace teleop::control

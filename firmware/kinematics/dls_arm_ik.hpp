@@ -1,0 +1,71 @@
+#pragma once
+// A generic 7-DoF arm solver over dls_refine, with the same API as the analytic solvers
+// (TiagoArmIk, SrsArmIk, G1ArmIk): seeded by the previous joints, a fixed iteration bound,
+// joints always inside the soft limits. It is the stand-in a profile binds to until its
+// analytic solver exists, and the reference the control tests can run against any arm.
+
+#include <array>
+
+#include "firmware/kinematics/dls_refine.hpp"
+#include "firmware/robots/robot_spec.hpp"
+
+namespace teleop::kinematics {
+
+template <class S>
+class DlsArmIk {
+ public:
+  static constexpr std::size_t kN = robots::kArmJoints;
+
+  /// Converts the spec once; solve() then does bounded work.
+  explicit DlsArmIk(const robots::ArmSpec& spec) noexcept : chain_(spec) {}
+
+  /// Joints reaching `target_in_torso_link` (tool pose), seeded at q_prev. An invalid target
+  /// (non-finite, non-orthonormal rotation) returns q_prev with kInvalidInput.
+  IkResult<S, kN> solve(const math::Pose<S>& target_in_torso_link,
+                        const std::array<S, kN>& q_prev) const noexcept {
+    if (!valid(target_in_torso_link)) {
+      IkResult<S, kN> r;
+      r.q = q_prev;
+      r.status = IkStatus::kInvalidInput;
+      return r;
+    }
+    const DlsConfig<S> cfg{kIterations, math::from_double<S>(0.02), math::from_double<S>(0.2),
+                           math::from_double<S>(0.2)};
+    const IkTolerance<S> tol{math::from_double<S>(1e-4), math::from_double<S>(1e-3)};
+    return dls_refine(chain_, target_in_torso_link, q_prev, cfg, tol);
+  }
+
+  const ChainKinematics<S, kN>& chain() const noexcept { return chain_; }
+
+  /// Iteration bound: at 500 Hz the target moves a few mm per tick, so a warm start needs
+  /// one or two iterations; the bound caps the work on a jump.
+  static constexpr int kIterations = 8;
+
+ private:
+  static bool valid(const math::Pose<S>& t) noexcept {
+    for (int i = 0; i < 3; ++i) {
+      if (!math::isfinite(t.translation(i))) {
+        return false;
+      }
+      for (int j = 0; j < 3; ++j) {
+        if (!math::isfinite(t.rotation(i, j))) {
+          return false;
+        }
+      }
+    }
+    const math::Mat3<S> e = t.rotation.transpose() * t.rotation - math::Mat3<S>::Identity();
+    const S tol = math::from_double<S>(1e-3);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        if (tol < math::abs(e(i, j))) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  ChainKinematics<S, kN> chain_;
+};
+
+}  // namespace teleop::kinematics
