@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "firmware/math/fixed_eigen.hpp"
 #include "firmware/math/scalar.hpp"
 
 namespace teleop::math {

@@ -96,3 +96,21 @@ struct ScalarTraits {
 };
 
 }  // namespace teleop::math
+
+// The fixed-point scalar and its functions come after the float/double overloads and before
+// any template that calls math::sqrt etc.: a qualified call in a template sees only the
+// overloads declared before the template's definition.
+#include "firmware/math/fixed_math.hpp"
+#include "firmware/math/fixed_point.hpp"
+
+namespace teleop::math {
+
+/// Fixed point: the resolution is one LSB everywhere (not only near 1).
+template <int F, class B, class I>
+struct ScalarTraits<Fixed<F, B, I>> {
+  static constexpr bool kIsFixedPoint = true;
+  /// One LSB [value units].
+  static constexpr double kEpsilon = 1.0 / static_cast<double>(std::int64_t{1} << F);
+};
+
+}  // namespace teleop::math
