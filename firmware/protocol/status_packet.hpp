@@ -1,0 +1,185 @@
+#pragma once
+// The status packet (robot -> headset GUI), version 1, 636 bytes: every field of hal::Status
+// the GUI shows. The header's sequence is Status::tick. Mini-map points past `count` travel
+// as zeros and decode as zeros, so the packet is a pure function of what the GUI may show.
+// Layout table: docs/protocol.md.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "firmware/math/scalar.hpp"
+#include "firmware/protocol/packet.hpp"
+#include "hal/status.hpp"
+
+namespace teleop::protocol {
+
+inline constexpr std::uint32_t kStatusMagic = magic('T', 'O', 'P', 'S');
+inline constexpr std::size_t kStatusBytes = 636;
+
+/// Largest |value| accepted for lengths, distances and times in a status [m or s]: far
+/// above any real one, well inside a Q16.16's range.
+inline constexpr float kMaxStatusMagnitude = 10000.0F;
+
+namespace status_detail {
+inline constexpr std::size_t kOffArms = 12;
+inline constexpr std::size_t kArmBytes = 8;
+inline constexpr std::size_t kOffTorsoLift = 28;
+inline constexpr std::size_t kOffTorsoFraction = 32;
+inline constexpr std::size_t kOffRemaining = 36;
+inline constexpr std::size_t kOffLimits = 40;
+inline constexpr std::size_t kOffInputFlags = 44;
+inline constexpr std::size_t kOffStatusFlags = 48;
+inline constexpr std::size_t kOffProximity = 49;
+inline constexpr std::size_t kOffCount = 50;
+inline constexpr std::size_t kOffMinDistance = 52;
+inline constexpr std::size_t kOffPoints = 56;
+static_assert(kOffPoints + hal::kMiniMapPoints * 8 + kCrcBytes == kStatusBytes);
+
+inline constexpr std::uint8_t kArmEngaged = 1U << 0;
+inline constexpr std::uint8_t kArmHoming = 1U << 1;
+inline constexpr std::uint8_t kArmGripperClosed = 1U << 2;
+inline constexpr std::uint8_t kArmExtensionWarning = 1U << 3;
+inline constexpr std::uint8_t kArmMask = 0x0FU;
+inline constexpr std::uint8_t kDamping = 1U << 0;
+inline constexpr std::uint8_t kHasTimeLimit = 1U << 1;
+inline constexpr std::uint8_t kFlagsMask = 0x03U;
+
+inline bool magnitude_ok(float v) noexcept {
+  return in_range(v, -kMaxStatusMagnitude, kMaxStatusMagnitude);
+}
+
+template <class S>
+bool status_in_range(const hal::Status<S>& s) noexcept {
+  bool ok = s.minimap.count <= hal::kMiniMapPoints &&
+            static_cast<std::uint8_t>(s.minimap.proximity) <=
+                static_cast<std::uint8_t>(hal::Proximity::kRed) &&
+            magnitude_ok(wire(s.torso_lift_m)) && in_range(wire(s.torso_fraction), 0.0F, 1.0F) &&
+            in_range(wire(s.remaining_s), 0.0F, kMaxStatusMagnitude) &&
+            magnitude_ok(wire(s.minimap.min_distance_m));
+  for (const hal::ArmStatus<S>& a : s.arms) {
+    ok = ok && magnitude_ok(wire(a.extension_m));
+  }
+  for (std::size_t i = 0; ok && i < s.minimap.count; ++i) {
+    ok = magnitude_ok(wire(s.minimap.points_m[i][0])) &&
+         magnitude_ok(wire(s.minimap.points_m[i][1]));
+  }
+  return ok;
+}
+}  // namespace status_detail
+
+/// Encodes `s` into `out`. kTooShort if out holds fewer than kStatusBytes; kBadValue if a
+/// value is NaN/Inf, a magnitude exceeds kMaxStatusMagnitude, torso_fraction is outside
+/// [0, 1], remaining_s is negative, the mini-map count exceeds kMiniMapPoints or the
+/// proximity is unknown.
+template <class S>
+EncodeResult encode(const hal::Status<S>& s, std::span<std::uint8_t> out) noexcept {
+  using namespace status_detail;
+  if (out.size() < kStatusBytes) {
+    return {ProtocolStatus::kTooShort, 0};
+  }
+  if (!status_in_range(s)) {
+    return {ProtocolStatus::kBadValue, 0};
+  }
+  put_header(out, kStatusMagic, kStatusBytes, s.tick);
+  for (std::size_t side = 0; side < 2; ++side) {
+    const hal::ArmStatus<S>& a = s.arms[side];
+    const std::size_t at = kOffArms + side * kArmBytes;
+    std::uint8_t flags = 0;
+    flags |= a.engaged ? kArmEngaged : std::uint8_t{0};
+    flags |= a.homing ? kArmHoming : std::uint8_t{0};
+    flags |= a.gripper_closed ? kArmGripperClosed : std::uint8_t{0};
+    flags |= a.extension_warning ? kArmExtensionWarning : std::uint8_t{0};
+    put_u8(out, at, flags);
+    put_u8(out, at + 1, a.ik_status);
+    put_u16(out, at + 2, 0);
+    put_f32(out, at + 4, wire(a.extension_m));
+  }
+  put_f32(out, kOffTorsoLift, wire(s.torso_lift_m));
+  put_f32(out, kOffTorsoFraction, wire(s.torso_fraction));
+  put_f32(out, kOffRemaining, wire(s.remaining_s));
+  put_u32(out, kOffLimits, s.limits_hit);
+  put_u32(out, kOffInputFlags, s.input_flags);
+  std::uint8_t flags = 0;
+  flags |= s.damping_active ? kDamping : std::uint8_t{0};
+  flags |= s.has_time_limit ? kHasTimeLimit : std::uint8_t{0};
+  put_u8(out, kOffStatusFlags, flags);
+  put_u8(out, kOffProximity, static_cast<std::uint8_t>(s.minimap.proximity));
+  put_u16(out, kOffCount, s.minimap.count);
+  put_f32(out, kOffMinDistance, wire(s.minimap.min_distance_m));
+  for (std::size_t i = 0; i < hal::kMiniMapPoints; ++i) {
+    const bool used = i < s.minimap.count;
+    put_f32(out, kOffPoints + 8 * i, used ? wire(s.minimap.points_m[i][0]) : 0.0F);
+    put_f32(out, kOffPoints + 8 * i + 4, used ? wire(s.minimap.points_m[i][1]) : 0.0F);
+  }
+  put_crc(out, kStatusBytes);
+  return {ProtocolStatus::kOk, kStatusBytes};
+}
+
+/// Decodes one status datagram (exactly one packet); kBadValue for the ranges of encode(),
+/// or a reserved bit or byte that is not zero.
+template <class S>
+DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noexcept {
+  using namespace status_detail;
+  DecodeResult<hal::Status<S>> r;
+  r.status = check_frame(in, kStatusMagic, kStatusBytes);
+  if (r.status != ProtocolStatus::kOk) {
+    return r;
+  }
+  const std::uint8_t flags = get_u8(in, kOffStatusFlags);
+  const std::uint8_t proximity = get_u8(in, kOffProximity);
+  const std::uint16_t count = get_u16(in, kOffCount);
+  const float lift = get_f32(in, kOffTorsoLift);
+  const float fraction = get_f32(in, kOffTorsoFraction);
+  const float remaining = get_f32(in, kOffRemaining);
+  const float min_distance = get_f32(in, kOffMinDistance);
+  bool ok = (flags & ~kFlagsMask) == 0 &&
+            proximity <= static_cast<std::uint8_t>(hal::Proximity::kRed) &&
+            count <= hal::kMiniMapPoints && magnitude_ok(lift) && in_range(fraction, 0.0F, 1.0F) &&
+            in_range(remaining, 0.0F, kMaxStatusMagnitude) && magnitude_ok(min_distance);
+  for (std::size_t side = 0; ok && side < 2; ++side) {
+    const std::size_t at = kOffArms + side * kArmBytes;
+    ok = (get_u8(in, at) & ~kArmMask) == 0 && get_u16(in, at + 2) == 0 &&
+         magnitude_ok(get_f32(in, at + 4));
+  }
+  for (std::size_t i = 0; ok && i < hal::kMiniMapPoints; ++i) {
+    const float x = get_f32(in, kOffPoints + 8 * i);
+    const float y = get_f32(in, kOffPoints + 8 * i + 4);
+    ok = i < count ? magnitude_ok(x) && magnitude_ok(y) : x == 0.0F && y == 0.0F;
+  }
+  if (!ok) {
+    r.status = ProtocolStatus::kBadValue;
+    return r;
+  }
+  hal::Status<S>& s = r.value;
+  s.tick = get_u32(in, kOffSequence);
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::size_t at = kOffArms + side * kArmBytes;
+    const std::uint8_t arm = get_u8(in, at);
+    hal::ArmStatus<S>& a = s.arms[side];
+    a.engaged = (arm & kArmEngaged) != 0;
+    a.homing = (arm & kArmHoming) != 0;
+    a.gripper_closed = (arm & kArmGripperClosed) != 0;
+    a.extension_warning = (arm & kArmExtensionWarning) != 0;
+    a.ik_status = get_u8(in, at + 1);
+    a.extension_m = from_wire<S>(get_f32(in, at + 4));
+  }
+  s.torso_lift_m = from_wire<S>(lift);
+  s.torso_fraction = from_wire<S>(fraction);
+  s.remaining_s = from_wire<S>(remaining);
+  s.limits_hit = get_u32(in, kOffLimits);
+  s.input_flags = get_u32(in, kOffInputFlags);
+  s.damping_active = (flags & kDamping) != 0;
+  s.has_time_limit = (flags & kHasTimeLimit) != 0;
+  s.minimap.proximity = static_cast<hal::Proximity>(proximity);
+  s.minimap.count = count;
+  s.minimap.min_distance_m = from_wire<S>(min_distance);
+  for (std::size_t i = 0; i < count; ++i) {
+    s.minimap.points_m[i] = {from_wire<S>(get_f32(in, kOffPoints + 8 * i)),
+                             from_wire<S>(get_f32(in, kOffPoints + 8 * i + 4))};
+  }
+  return r;
+}
+
+}  // namespace teleop::protocol

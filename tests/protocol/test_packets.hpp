@@ -1,0 +1,55 @@
+#pragma once
+// Sample messages shared by the protocol tests: every field set to a distinct value that a
+// binary32 holds exactly, so double round trips compare with ==.
+
+#include "hal/operator_input.hpp"
+#include "hal/status.hpp"
+
+namespace teleop::protocol::testing {
+
+template <class S>
+hal::OperatorInput<S> sample_input() {
+  hal::OperatorInput<S> in;
+  in.sequence = 0xA1B2C3D4U;
+  in.device = hal::InputDevice::kQuest3;
+  in.head.tracked = true;
+  in.head.pose.position_m = {S(0.25), S(1.625), S(-0.5)};
+  in.head.pose.orientation_wxyz = {S(0.5), S(-0.5), S(0.5), S(0.5)};
+  for (int side = 0; side < 2; ++side) {
+    auto& h = in.hands[static_cast<std::size_t>(side)];
+    const S k = S(side + 1);
+    h.pose.tracked = side == 0;
+    h.pose.pose.position_m = {S(0.125) * k, S(1.0), S(-0.375) * k};
+    h.pose.pose.orientation_wxyz = {S(0.0), S(1.0), S(0.0), S(0.0)};
+    h.grip = side == 0 ? S(1) : S(0.5);
+    h.trigger = S(0.25) * k;
+    h.menu = side == 1;
+    h.pad = {S(-0.75), S(0.875) * (side == 0 ? S(1) : S(-1))};
+    h.pad_pressed = side == 0;
+  }
+  return in;
+}
+
+template <class S>
+hal::Status<S> sample_status() {
+  hal::Status<S> s;
+  s.tick = 123456789U;
+  s.arms[0] = {true, false, true, false, S(0.625), 2};
+  s.arms[1] = {false, true, false, true, S(0.75), 5};
+  s.torso_lift_m = S(0.25);
+  s.torso_fraction = S(0.71875);
+  s.damping_active = true;
+  s.minimap.count = 5;
+  for (std::size_t i = 0; i < s.minimap.count; ++i) {
+    s.minimap.points_m[i] = {S(0.5) * S(static_cast<int>(i)), S(-1.25)};
+  }
+  s.minimap.min_distance_m = S(0.0625);
+  s.minimap.proximity = hal::Proximity::kRed;
+  s.has_time_limit = true;
+  s.remaining_s = S(287.5);
+  s.limits_hit = hal::kLimitHeadPan | hal::kLimitLeftArmExtension;
+  s.input_flags = hal::kInputInvalidPads;
+  return s;
+}
+
+}  // namespace teleop::protocol::testing
