@@ -1,0 +1,103 @@
+// The Cortex-M trace image: kTraceTicks ticks of Core<Q16_16, TiagoProfile> against the
+// scripted operator, then one semihosting line with the trace hash (compared with the
+// host's and aarch64's by tools/check-targets), instructions per tick and the stack peak.
+// Exit code 0 through semihosting; faults and failed asserts exit non-zero (startup.cpp).
+//
+// Instruction counts are meaningful only under `qemu-system-arm -icount shift=0`, where
+// virtual time advances 1 ns per instruction; the SysTick factor is calibrated here on a
+// loop of known length, so the figures do not depend on the board's clock constant.
+
+#include <cstdint>
+
+#include "firmware/math/fixed_point.hpp"
+#include "hal/bare_metal/line_buffer.hpp"
+#include "hal/bare_metal/semihosting.hpp"
+#include "hal/bare_metal/stack_watermark.hpp"
+#include "hal/bare_metal/systick_counter.hpp"
+#include "tests/targets/trace_run.hpp"
+
+#ifndef TELEOP_BOARD_NAME
+#define TELEOP_BOARD_NAME "cortex-m"
+#endif
+
+namespace {
+
+using S = teleop::math::Q16_16;
+namespace bm = teleop::hal::bare_metal;
+namespace targets = teleop::targets;
+
+/// Per-tick cost in SysTick counts, folded as the run goes (no per-tick storage).
+struct CostStats {
+  std::uint64_t total = 0;
+  std::uint32_t max = 0;
+  void add(std::uint32_t counts) noexcept {
+    total += counts;
+    max = counts < max ? max : counts;
+  }
+};
+
+/// Instructions for `counts` SysTick counts, given that `calibration_counts` counts
+/// elapsed over kCalibrationInstructions.
+constexpr std::uint32_t kCalibrationTurns = 1'000'000;
+constexpr std::uint64_t kCalibrationInstructions = 2ull * kCalibrationTurns;
+std::uint64_t instructions(std::uint64_t counts, std::uint32_t calibration_counts) noexcept {
+  return calibration_counts == 0 ? 0 : counts * kCalibrationInstructions / calibration_counts;
+}
+
+}  // namespace
+
+int main() {
+  // Static storage: the core and the HAL (5 KiB together) live in .bss, so the stack
+  // figure is the tick's own. Function-local statics need no guard: one thread, and
+  // -fno-threadsafe-statics.
+  static targets::TraceCore<S> core;
+  static targets::TraceHal<S> hal = targets::make_trace_hal<S>();
+  static teleop::hal::OperatorInput<S> in{};
+  static teleop::hal::RobotState<S> state{};
+
+  const bm::SysTickCounter clock;
+  const std::uint32_t c0 = clock.now();
+  bm::spin_instructions(kCalibrationTurns);
+  const std::uint32_t calibration = bm::SysTickCounter::elapsed(c0, clock.now());
+
+  bm::paint_stack();
+  const std::uintptr_t sp_before_tick = bm::stack_pointer();
+  CostStats step_cost;
+  CostStats tick_cost;
+  // The same calls in the same order as hal::run_ticks (the host's run), timed apart.
+  for (std::uint32_t t = 0; t < targets::kTraceTicks; ++t) {
+    const std::uint32_t t0 = clock.now();
+    hal.read_input(in);
+    hal.read_state(state);
+    const std::uint32_t t1 = clock.now();
+    const auto out = core.step(in, state);
+    const std::uint32_t t2 = clock.now();
+    hal.write_command(out.command);
+    hal.publish_status(out.status);
+    hal.log_record(out.record);
+    const std::uint32_t t3 = clock.now();
+    step_cost.add(bm::SysTickCounter::elapsed(t1, t2));
+    tick_cost.add(bm::SysTickCounter::elapsed(t0, t3));
+  }
+  const std::uintptr_t tick_stack = sp_before_tick - bm::deepest_stack_address();
+
+  bm::LineBuffer<256> line;
+  line.append("trace_hash=")
+      .append_hex(hal.sink().hash.value())
+      .append(" ticks=")
+      .append_dec(targets::kTraceTicks)
+      .append(" board=" TELEOP_BOARD_NAME)
+      .append(" step_insn_mean=")
+      .append_dec(instructions(step_cost.total, calibration) / targets::kTraceTicks)
+      .append(" step_insn_max=")
+      .append_dec(instructions(step_cost.max, calibration))
+      .append(" tick_insn_mean=")
+      .append_dec(instructions(tick_cost.total, calibration) / targets::kTraceTicks)
+      .append(" tick_stack_bytes=")
+      .append_dec(tick_stack)
+      .append(" systick_counts_per_2M_insn=")
+      .append_dec(calibration)
+      .append("\n");
+  bm::write0(line.c_str());
+  return 0;
+}

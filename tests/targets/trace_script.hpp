@@ -1,0 +1,85 @@
+#pragma once
+// The scripted operator of the target trace: a deterministic session that exercises every
+// part of a TIAGo tick (head tracking, both arms engaged and moving under IK, the gripper,
+// a torso step, base driving, a 90 Hz rig sampled by the 500 Hz loop). Every value is
+// computed in S from integers and from_double constants, so with the fixed-point scalar
+// the input itself is bit-identical on every target; only the core's bits are under test.
+
+#include <cstdint>
+
+#include "firmware/math/scalar.hpp"
+#include "firmware/robots/profiles.hpp"
+#include "hal/operator_input.hpp"
+#include "hal/robot_state.hpp"
+
+namespace teleop::targets {
+
+/// Ticks of one trace run (4 s at 500 Hz).
+inline constexpr std::uint32_t kTraceTicks = 2000;
+
+/// The robot at rest: arms at home, grippers open, head level, torso down, nothing in sight.
+template <class S, class Profile = robots::TiagoProfile>
+hal::RobotState<S> trace_initial_state() noexcept {
+  hal::RobotState<S> st{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < hal::kArmJoints; ++j) {
+      st.arm_q_rad[i][j] = math::from_double<S>(Profile::kSpec.home_q_rad[i][j]);
+    }
+    st.gripper_opening_m[i] = math::from_double<S>(Profile::kSpec.gripper.max_opening_m);
+  }
+  st.scan.range_max_m = math::from_double<S>(10.0);
+  return st;
+}
+
+/// The operator: call as script(tick, in) to fill the sample the rig holds at that tick.
+template <class S>
+struct TraceScript {
+  void operator()(std::uint32_t tick, hal::OperatorInput<S>& in) const noexcept {
+    using math::from_double;
+    in = hal::OperatorInput<S>{};
+    in.device = hal::InputDevice::kViveWand;
+    // A new sample every 500/90 ticks: the core sees fresh and repeated samples.
+    in.sequence = 1u + tick * 9u / 50u;
+
+    // One slow cycle every 2 s drives every motion.
+    const S phase =
+        S(static_cast<int>(tick % 1000u)) * from_double<S>(2.0 * 3.14159265358979 / 1000.0);
+    const S s1 = math::sin(phase);
+    const S c1 = math::cos(phase);
+
+    // Head: level at 1.6 m, yawing +-0.3 rad about the stage's up axis (y).
+    const S half_yaw = from_double<S>(0.15) * s1;
+    in.head.tracked = true;
+    in.head.pose.position_m = {S(0), from_double<S>(1.6), S(0)};
+    in.head.pose.orientation_wxyz = {math::cos(half_yaw), S(0), math::sin(half_yaw), S(0)};
+
+    // Hands: in front at chest height, each tracing a 10 cm loop (mirrored), grips held
+    // (clutch engaged) from tick 20 on, the right trigger closing the gripper for a while.
+    const S r = from_double<S>(0.1);
+    for (std::size_t i = 0; i < 2; ++i) {
+      const S side = i == 0 ? from_double<S>(-1.0) : from_double<S>(1.0);
+      hal::ControllerInput<S>& h = in.hands[i];
+      h.pose.tracked = true;
+      h.pose.pose.position_m = {side * (from_double<S>(0.2) + r * s1),
+                                from_double<S>(1.1) + r * (c1 - S(1)) * from_double<S>(0.5),
+                                from_double<S>(-0.3) - r * s1 * s1};
+      h.grip = 20 <= tick ? S(1) : S(0);
+    }
+    in.hands[1].trigger = (600 <= tick && tick < 900) ? S(1) : S(0);
+
+    // Pads: a torso step up (right pad up, clicked), then the base forward (left pad)
+    // while turning (right pad sideways).
+    if (1000 <= tick && tick < 1100) {
+      in.hands[1].pad = {S(0), from_double<S>(0.9)};
+      in.hands[1].pad_pressed = true;
+    }
+    if (1200 <= tick && tick < 1700) {
+      in.hands[0].pad = {S(0), from_double<S>(0.8)};
+      in.hands[0].pad_pressed = true;
+      in.hands[1].pad = {from_double<S>(0.9), S(0)};
+      in.hands[1].pad_pressed = true;
+    }
+  }
+};
+
+}  // namespace teleop::targets
