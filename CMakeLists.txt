@@ -36,4 +36,8 @@ if(NOT TELEOP_BARE_METAL)
   if(TELEOP_BUILD_BENCH)
     add_subdirectory(tests/bench)
   endif()
+else()
+  # Cortex-M: the trace image, its QEMU run and the no-heap link checks (docs/targets.md).
+  enable_testing()
+  add_subdirectory(tests/targets)
 endif()
