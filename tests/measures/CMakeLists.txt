@@ -1,3 +1,4 @@
 teleop_add_test(test_measures EMBEDDED SOURCES
   activity_test.cpp
-  measures_test.cpp)
+  measures_test.cpp
+  fixed_point_test.cpp)

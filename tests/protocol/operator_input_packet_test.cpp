@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "firmware/math/fixed_math.hpp"
+#include "firmware/math/fixed_point.hpp"
 #include "firmware/protocol/status_packet.hpp"
 #include "tests/protocol/test_packets.hpp"
 
@@ -215,6 +217,19 @@ TEST(OperatorInputPacket, Decode_NonUnitQuaternionPasses_ForTheCoreToFlag) {
   const auto r = decode_operator_input<double>(encoded(in));
   ASSERT_EQ(r.status, ProtocolStatus::kOk);
   EXPECT_EQ(r.value.head.pose.orientation_wxyz[0], 0.0);
+}
+
+TEST(OperatorInputPacket, RoundTrip_FixedPoint) {
+  using Q = math::Q16_16;
+  const auto in = sample_input<Q>();  // every sample value is a multiple of 2^-16
+  std::array<std::uint8_t, kOperatorInputBytes> b{};
+  ASSERT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk);
+  EXPECT_EQ(b, encoded(sample_input<double>())) << "same bytes whatever the scalar";
+  const auto r = decode_operator_input<Q>(b);
+  ASSERT_EQ(r.status, ProtocolStatus::kOk);
+  EXPECT_EQ(r.value.head.pose.position_m, in.head.pose.position_m);
+  EXPECT_EQ(r.value.hands[1].pad, in.hands[1].pad);
+  EXPECT_EQ(r.value.hands[0].trigger, in.hands[0].trigger);
 }
 
 TEST(ProtocolStatus, Names) {
