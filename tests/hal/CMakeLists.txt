@@ -1,0 +1,2 @@
+teleop_add_test(test_hal_linux SOURCES
+  udp_operator_link_test.cpp)
