@@ -1,6 +1,9 @@
 #pragma once
-// TIAGo OMNI++ / TIAGo++ (dual arm, lift torso, omni base). Numbers from pal-robotics
-// tiago_robot @9c460fb and tiago_dual_robot @263d3af; see docs/robots.md for each source.
+// TIAGo OMNI++ / TIAGo++ (dual arm, lift torso, omni base), configured as wrist-2010 with the
+// Schunk FT sensor and the PAL gripper on both arms (the tiago_dual description's defaults
+// for wrist and FT sensor). Numbers from pal-robotics tiago_robot @9c460fb, tiago_dual_robot
+// @263d3af and pal_gripper; docs/robots.md gives the source of every number and the two
+// places where the left arm's data had to be inferred from mirror symmetry.
 
 #include "firmware/robots/robot_spec.hpp"
 
@@ -9,46 +12,56 @@ namespace teleop::robots {
 namespace tiago_detail {
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kHalfPi = kPi / 2.0;
+/// Degrees to radians, for limits that the description writes in degrees.
 inline constexpr double deg(double d) {
   return d * kPi / 180.0;
 }
 
-// The TIAGo++ arm (arm.urdf.xacro with tiago_dual = 1, reflect = 1). Joint 1's origin is
-// the mount, given per side. Soft limits: 0.07 rad inside for joints 1-4, 0.02 for 5-7.
-constexpr ArmSpec make_arm(math::OriginSpec mount) {
+/// Grasping point along arm_7's z axis [m]: arm_tool_link 0.046 (wrist-2010), Schunk FT
+/// sensor 0.0157/2 + (0.0157/2 + 0.00975/2) = 0.020575, gripper_link 0.01 on
+/// wrist_ft_tool_link's x, and gripper_grasping_frame 0.13 further along the same line.
+inline constexpr double kGraspOffsetM = 0.046 + 0.020575 + 0.01 + 0.13;
+
+/// The TIAGo++ arm (arm.urdf.xacro with tiago_dual = 1; reflect = 1 right, -1 left).
+/// Joint 1's origin is the mount on torso_lift_link. Soft limits: 0.07 rad inside the hard
+/// limits for joints 1-4, 0.02 rad for 5-7 (safety_controller). arm_6 is +-81 deg because
+/// the FT sensor is fitted (wrist-2010 without it: +-90 deg).
+constexpr ArmSpec make_arm(math::OriginSpec mount, double reflect) {
+  const double r = reflect;
   return ArmSpec{
       {{
           {"arm_1", mount, {0, 0, 1}, deg(-67.5), deg(90.0), 0.07, 1.95},
           {"arm_2",
-           {{0.125, -0.0195, -0.031}, {-kHalfPi, 0, 0}},
+           {{0.125, -0.0195, -0.031 * r}, {-kHalfPi * r, 0, 0}},
            {0, 0, 1},
            deg(-67.5),
            deg(90.0),
            0.07,
            1.95},
+          // z = -0.0015 * reflect: see docs/robots.md (mirror symmetry of the two arms).
           {"arm_3",
-           {{0.0895, 0, -0.0015}, {-kHalfPi, 0, kHalfPi}},
+           {{0.0895, 0, -0.0015 * r}, {-kHalfPi, kHalfPi - r * kHalfPi, r * kHalfPi}},
            {0, 0, 1},
            deg(-45.0),
            deg(225.0),
            0.07,
            2.35},
           {"arm_4",
-           {{-0.02, -0.027, -0.222}, {-kHalfPi, -kHalfPi, 0}},
+           {{-0.02, -0.027, -0.222 * r}, {-kHalfPi * r, -kHalfPi, 0}},
            {0, 0, 1},
            deg(-22.5),
            deg(135.0),
            0.07,
            2.35},
           {"arm_5",
-           {{-0.162, 0.02, 0.027}, {kHalfPi, -kHalfPi, -kHalfPi}},
+           {{-0.162 * r, 0.02 * r, 0.027 * r}, {kHalfPi, -kHalfPi, -kHalfPi}},
            {0, 0, 1},
            deg(-120.0),
            deg(120.0),
            0.02,
            1.95},
           {"arm_6",
-           {{0, 0, 0.15}, {0, -kHalfPi, -kHalfPi}},
+           {{0, 0, 0.15 * r}, {0, -kHalfPi, -kHalfPi}},
            {0, 0, 1},
            deg(-81.0),
            deg(81.0),
@@ -62,19 +75,25 @@ constexpr ArmSpec make_arm(math::OriginSpec mount) {
            0.02,
            1.76},
       }},
-      // Grasping point: arm_tool_link (0.046 along arm_7's z, wrist-2010) then the PAL
-      // gripper's grasping frame further along the same line (see docs/robots.md).
-      {{0, 0, 0.046 + 0.12}, {kHalfPi, -kHalfPi, kPi}},
+      // gripper_grasping_frame in arm_7_link: arm_tool (0.046 r, rpy 90,-90,180) * FT sensor
+      // * gripper_link (0.01, rpy 90,90,-90) * grasping frame (0,0,-0.13, rpy -90,90,0)
+      // composes to a pure offset along arm_7's z and Ry(-90 deg) on the right arm; the left
+      // arm's is its mirror image (offset -z, Ry(+90 deg)). Checked in tiago_ik_test.cpp.
+      {{0, 0, kGraspOffsetM * r}, {0, -kHalfPi * r, 0}},
   };
 }
 }  // namespace tiago_detail
 
+/// The TIAGo++ robot. Arms [kLeft], [kRight] as mounted on torso_lift_link (tiago_dual.urdf.xacro).
 inline constexpr RobotSpec kTiagoSpec{
     "tiago",
     {tiago_detail::make_arm(
-         {{0.02556, 0.19, -0.171}, {tiago_detail::kPi, 0, tiago_detail::kHalfPi}}),
-     tiago_detail::make_arm({{0.02556, -0.19, -0.171}, {0, 0, -tiago_detail::kHalfPi}})},
-    {{{0.2, 0.7, 0.0, 1.5, 0.0, 0.0, 0.0}, {0.2, 0.7, 0.0, 1.5, 0.0, 0.0, 0.0}}},
+         {{0.02556, 0.19, -0.171}, {tiago_detail::kPi, 0, tiago_detail::kHalfPi}}, -1.0),
+     tiago_detail::make_arm({{0.02556, -0.19, -0.171}, {0, 0, -tiago_detail::kHalfPi}}, 1.0)},
+    // Home: elbows bent, grippers forward in front of the torso, every joint >= 0.25 rad
+    // from its soft limits (docs/robots.md). Identical joint values on both arms give
+    // mirror-image poses, as the two arms are mirror images at equal joint values.
+    {{{0.25, 0.35, 1.50, 1.65, 0.0, 0.0, 0.0}, {0.25, 0.35, 1.50, 1.65, 0.0, 0.0, 0.0}}},
     {{{0.182, 0, 0}, {0, 0, 0}},
      {{0.005, 0, 0.098}, {tiago_detail::kHalfPi, 0, 0}},
      tiago_detail::deg(-75.0) + 0.07,

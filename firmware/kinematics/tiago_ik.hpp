@@ -1,0 +1,370 @@
+#pragma once
+// Analytic IK of the TIAGo arm (family R-2R-R-3R; issue 2, derivation in docs/ik_tiago.md).
+// q1 is the free parameter: for a fixed q1 the other six joints have a closed form with up
+// to 8 branches (tiago_ik_detail.hpp). The redundancy is resolved by a bounded,
+// deterministic 1-D search over q1 that starts at the previous q1:
+//   1. warm: the branch nearest q_prev at q1 = q_prev[0] (one branch's work);
+//   2. scan: q1 samples stepping outward from q_prev[0], all 8 branches each, until one is
+//      exact and inside the soft limits; the nearest such branch is then moved back toward
+//      q_prev[0] by bisection on the limit margin (so q1 changes no more than it must);
+//   3. refine: when no sample is feasible, golden-section maximisation of the margin of the
+//      best few (branch, sample) pairs finds windows narrower than the sample step;
+//   4. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
+//      best candidate gives the nearest reachable pose (kOutOfReach or
+//      kOrientationUnreachable).
+// Every loop has a compile-time or configured bound; there is no randomness.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+
+#include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/dls_refine.hpp"
+#include "firmware/kinematics/ik_result.hpp"
+#include "firmware/kinematics/tiago_ik_detail.hpp"
+#include "firmware/robots/robot_spec.hpp"
+
+namespace teleop::kinematics {
+
+/// The fixed bounds of the q1 search. The defaults reach the issue's figures; the worst case
+/// is (2 scan_intervals + 1) x 8 branches + golden_candidates x golden_steps branches +
+/// dls_iterations DLS steps.
+struct TiagoIkConfig {
+  int scan_intervals = 64;           ///< q1's soft range is sampled in this many steps (2^k)
+  int local_steps = 8;               ///< warm: q1 steps tried each side of q_prev[0]
+  double local_step_rad = 0.015;     ///< warm: their size [rad]
+  int bisection_steps = 10;          ///< moving a found q1 back toward q_prev[0]
+  int golden_steps = 18;             ///< per refined (branch, sample) pair
+  int golden_candidates = 4;         ///< how many pairs are refined when no sample is feasible
+  int dls_iterations = 30;           ///< nearest-pose refinement when nothing is feasible
+  double warm_jump_rad = 0.35;       ///< the warm answer is taken if no joint moves more [rad]
+  double inset_rad = 1e-3;           ///< margin kept from the limit a search stops at [rad]
+  double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
+};
+
+/// Tolerances for kSolved on scalar S: 1e-9 in double, about 1e-4 in float.
+template <class S>
+IkTolerance<S> default_ik_tolerance() noexcept {
+  const double e = 800.0 * math::ScalarTraits<S>::kEpsilon;
+  const double t = e > 1e-9 ? e : 1e-9;
+  return IkTolerance<S>{math::from_double<S>(t), math::from_double<S>(t)};
+}
+
+/// Analytic IK of one TIAGo arm on scalar S (see the file comment).
+template <class S>
+class TiagoArmIk {
+ public:
+  using Joints = std::array<S, 7>;
+
+  /// `spec`: the arm as robots::make_arm builds it (either side).
+  explicit TiagoArmIk(const robots::ArmSpec& spec, const TiagoIkConfig& config = {},
+                      const IkTolerance<S>& tolerance = default_ik_tolerance<S>()) noexcept
+      : chain_(spec),
+        geo_(tiago_ik_detail::make_geometry(chain_)),
+        config_(config),
+        tol_(tolerance) {
+    range_ = geo_.hi[0] - geo_.lo[0];
+    step_ = range_ / math::from_double<S>(config_.scan_intervals);
+    inset_ = math::from_double<S>(config_.inset_rad);
+    warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
+    local_step_ = math::from_double<S>(config_.local_step_rad);
+  }
+
+  /// target: grasping-point pose in the chain base (torso link) frame, the frame
+  /// chain().fk() answers in. q_prev: previous joints (warm) or a mid-range seed (cold);
+  /// non-finite entries are replaced by mid-range. Bounded work; the joints returned are
+  /// inside the soft limits always.
+  IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
+    const Joints seed = sanitized(q_prev);
+    math::Pose<S> goal;
+    if (!valid_target(target, goal)) {
+      IkResult<S, 7> r;
+      r.q = seed;
+      r.status = IkStatus::kInvalidInput;
+      return r;
+    }
+    const tiago_ik_detail::WristTarget<S> t = tiago_ik_detail::wrist_target(geo_, goal);
+
+    // 1. Warm: the branch q_prev is on, at q_prev's q1.
+    const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
+    const bool tracking = max_step(warm.q, seed) <= warm_jump_;
+    if (warm.feasible() && tracking) {
+      return finish(warm.q, goal);
+    }
+
+    // 2. Local: the same branch with q1 stepped outward from q_prev[0] (the target moved a
+    //    little and a limit or the reach boundary got in the way); the first feasible step is
+    //    pulled back toward q_prev[0], so q1 moves no more than it must.
+    if (tracking) {
+      for (int k = 1; k <= config_.local_steps; ++k) {
+        for (const S sign : {S(1), S(-1)}) {
+          const S from = seed[0] + sign * local_step_ * math::from_double<S>(k - 1);
+          const S q1 = seed[0] + sign * local_step_ * math::from_double<S>(k);
+          if (q1 > geo_.hi[0] || q1 < geo_.lo[0]) {
+            continue;
+          }
+          const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
+          if (c.feasible() && max_step(c.q, seed) <= warm_jump_) {
+            return finish(pull_toward(t, c, from, seed).q, goal);
+          }
+        }
+      }
+    }
+
+    // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
+    //    first): the nearest feasible branch of the first sample that has one.
+    Ranked ranked{};
+    Candidate best_any = warm;
+    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    const int n = config_.scan_intervals;
+    for (int k = -1; k <= n; ++k) {
+      const S q1 = k < 0 ? seed[0] : geo_.lo[0] + range_ * math::from_double<S>(bit_reversed(k, n));
+      tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
+      const Candidate* found = nullptr;
+      S best_d = S(0);
+      for (const Candidate& c : all) {
+        if (c.score() > best_any.score()) {
+          best_any = c;
+        }
+        if (c.feasible()) {
+          const S d = tiago_ik_detail::distance2(c.q, seed);
+          if (found == nullptr || d < best_d) {
+            found = &c;
+            best_d = d;
+          }
+        } else {
+          ranked.offer(c);
+        }
+      }
+      if (found != nullptr) {
+        return finish(found->q, goal);
+      }
+    }
+
+    // 4. Windows narrower than the step: maximise the score of each branch's best sample.
+    const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
+                                   ? ranked.count
+                                   : static_cast<std::size_t>(config_.golden_candidates);
+    for (std::size_t i = 0; i < refine; ++i) {
+      const Candidate c = golden_max(t, ranked.items[i], seed);
+      if (c.feasible()) {
+        return finish(c.q, goal);
+      }
+      if (c.score() > best_any.score()) {
+        best_any = c;
+      }
+    }
+
+    // 5. Nothing exact inside the limits: the nearest reachable pose, by a fixed number of
+    //    DLS iterations from the best candidate (limits enforced throughout).
+    if (!best_any.complete) {
+      best_any = tiago_ik_detail::solve_branch(geo_, t, best_any.q[0], best_any.branch, seed);
+    }
+    const DlsConfig<S> dls{config_.dls_iterations, math::from_double<S>(0.02),
+                           math::from_double<S>(0.1), math::from_double<S>(0.2)};
+    return dls_refine(chain_, goal, best_any.q, dls, tol_);
+  }
+
+  /// Forward kinematics of the arm this solver inverts.
+  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+
+  /// What kSolved means here.
+  const IkTolerance<S>& tolerance() const noexcept { return tol_; }
+
+  /// The middle of every joint's soft range: the cold-start seed.
+  Joints mid_range() const noexcept {
+    Joints q{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      q[i] = (geo_.lo[i] + geo_.hi[i]) / S(2);
+    }
+    return q;
+  }
+
+ private:
+  using Candidate = tiago_ik_detail::Candidate<S>;
+
+  /// The best few infeasible (branch, q1) pairs by score, for the golden-section stage.
+  struct Ranked {
+    static constexpr std::size_t kCapacity = 8;
+    std::array<Candidate, kCapacity> items{};
+    std::size_t count = 0;
+    std::size_t limit = kCapacity;
+    void offer(const Candidate& c) noexcept {
+      // One entry per branch: a branch's best sample brackets its best window.
+      for (std::size_t i = 0; i < count; ++i) {
+        if (items[i].branch == c.branch) {
+          if (c.score() > items[i].score()) {
+            items[i] = c;
+            sort();
+          }
+          return;
+        }
+      }
+      if (count < kCapacity) {
+        items[count++] = c;
+      } else if (c.score() > items[count - 1].score()) {
+        items[count - 1] = c;
+      } else {
+        return;
+      }
+      sort();
+    }
+    void sort() noexcept {
+      for (std::size_t i = 1; i < count; ++i) {
+        for (std::size_t j = i; j > 0 && items[j].score() > items[j - 1].score(); --j) {
+          const Candidate tmp = items[j];
+          items[j] = items[j - 1];
+          items[j - 1] = tmp;
+        }
+      }
+    }
+  };
+
+  Joints sanitized(const Joints& q) const noexcept {
+    Joints out{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      out[i] = math::isfinite(q[i]) ? math::clamp(q[i], geo_.lo[i], geo_.hi[i])
+                                    : (geo_.lo[i] + geo_.hi[i]) / S(2);
+    }
+    return out;
+  }
+
+  /// Finite, and a rotation to within max_rotation_error; `goal` gets the target with its
+  /// rotation re-orthonormalised (one Gram-Schmidt pass), which is what is solved for.
+  bool valid_target(const math::Pose<S>& target, math::Pose<S>& goal) const noexcept {
+    for (int i = 0; i < 3; ++i) {
+      if (!math::isfinite(target.translation(i))) {
+        return false;
+      }
+      for (int j = 0; j < 3; ++j) {
+        if (!math::isfinite(target.rotation(i, j))) {
+          return false;
+        }
+      }
+    }
+    const math::Mat3<S> e = target.rotation.transpose() * target.rotation;
+    const S tol = math::from_double<S>(config_.max_rotation_error);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        if (math::abs(e(i, j) - (i == j ? S(1) : S(0))) > tol) {
+          return false;
+        }
+      }
+    }
+    if (!(target.rotation.determinant() > S(0))) {
+      return false;
+    }
+    const math::Vec3<S> x =
+        target.rotation.col(0) / math::norm(math::Vec3<S>(target.rotation.col(0)));
+    math::Vec3<S> y = target.rotation.col(1) - x * x.dot(target.rotation.col(1));
+    y = y / math::norm(y);
+    goal.rotation.col(0) = x;
+    goal.rotation.col(1) = y;
+    goal.rotation.col(2) = x.cross(y);
+    goal.translation = target.translation;
+    return true;
+  }
+
+  /// Sample k of 0..n as a fraction of the range [0, 1], coarse to fine: 1/2, 1/4, 3/4, 1/8,
+  /// ... (bit reversal of k; n is a power of two), then 1 (the upper limit) last.
+  static double bit_reversed(int k, int n) noexcept {
+    if (k >= n) {
+      return 1.0;
+    }
+    unsigned r = 0;
+    unsigned rest = static_cast<unsigned>(k);
+    for (int m = n >> 1; m > 0; m >>= 1) {
+      r = (r << 1U) | (rest & 1U);
+      rest >>= 1U;
+    }
+    return static_cast<double>(r) / static_cast<double>(n);
+  }
+
+  static S max_step(const Joints& a, const Joints& b) noexcept {
+    S m = S(0);
+    for (std::size_t i = 0; i < 7; ++i) {
+      m = math::max(m, math::abs(a[i] - b[i]));
+    }
+    return m;
+  }
+
+  /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
+  /// keeping a margin of min(inset, score / 2): q1 moves no further than it must.
+  Candidate pull_toward(const tiago_ik_detail::WristTarget<S>& t, const Candidate& feasible, S from,
+                        const Joints& seed) const noexcept {
+    const S keep = math::min(inset_, feasible.score() / S(2));
+    Candidate best = feasible;
+    S in = feasible.q[0];
+    S out = from;
+    for (int i = 0; i < config_.bisection_steps; ++i) {
+      const S mid = (in + out) / S(2);
+      const Candidate c = tiago_ik_detail::solve_branch(geo_, t, mid, feasible.branch, seed);
+      if (c.feasible() && !(c.score() < keep)) {
+        best = c;
+        in = mid;
+      } else {
+        out = mid;
+      }
+    }
+    return best;
+  }
+
+  /// Golden-section maximisation of one branch's score over the sample's neighbourhood;
+  /// stops at the first feasible point.
+  Candidate golden_max(const tiago_ik_detail::WristTarget<S>& t, const Candidate& start,
+                       const Joints& seed) const noexcept {
+    const S ratio = math::from_double<S>(0.61803398874989485);
+    S a = math::max(geo_.lo[0], start.q[0] - step_);
+    S b = math::min(geo_.hi[0], start.q[0] + step_);
+    S x1 = b - ratio * (b - a);
+    S x2 = a + ratio * (b - a);
+    Candidate c1 = tiago_ik_detail::solve_branch(geo_, t, x1, start.branch, seed);
+    Candidate c2 = tiago_ik_detail::solve_branch(geo_, t, x2, start.branch, seed);
+    Candidate best = start;
+    for (int i = 0; i < config_.golden_steps; ++i) {
+      for (const Candidate* c : {&c1, &c2}) {
+        if (c->score() > best.score()) {
+          best = *c;
+        }
+      }
+      if (best.feasible()) {
+        return best;
+      }
+      if (c1.score() > c2.score()) {
+        b = x2;
+        x2 = x1;
+        c2 = c1;
+        x1 = b - ratio * (b - a);
+        c1 = tiago_ik_detail::solve_branch(geo_, t, x1, start.branch, seed);
+      } else {
+        a = x1;
+        x1 = x2;
+        c1 = c2;
+        x2 = a + ratio * (b - a);
+        c2 = tiago_ik_detail::solve_branch(geo_, t, x2, start.branch, seed);
+      }
+    }
+    return best;
+  }
+
+  IkResult<S, 7> finish(const Joints& q, const math::Pose<S>& goal) const noexcept {
+    IkResult<S, 7> r;
+    r.q = q;
+    pose_error(chain_, q, goal, r.position_error_m, r.orientation_error_rad);
+    r.status = classify(r.position_error_m, r.orientation_error_rad, tol_);
+    return r;
+  }
+
+  ChainKinematics<S, 7> chain_;
+  tiago_ik_detail::Geometry<S> geo_;
+  TiagoIkConfig config_;
+  IkTolerance<S> tol_;
+  S step_{};
+  S inset_{};
+  S warm_jump_{};
+  S local_step_{};
+  S range_{};
+};
+
+}  // namespace teleop::kinematics

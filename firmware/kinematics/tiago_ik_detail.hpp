@@ -1,0 +1,403 @@
+#pragma once
+// The closed form of the TIAGo arm for a fixed q1 (docs/ik_tiago.md). The arm is written in
+// product-of-exponentials form at q = 0: unit axes h_i through points p_i in the chain base
+// frame. Axes 2 and 3 meet at the shoulder point s, axes 5, 6, 7 at the wrist centre w, so
+// for a fixed q1 the wrist centre fixes q4 (circle-sphere), then q2, q3 (two circles), and
+// the wrist rotation fixes q5, q6 (two circles) and q7 (circle-point): at most 8 branches,
+// each a fixed amount of work. Everything is computed from the chain data at construction,
+// nothing is hard-wired, so the same code serves both arms (they are mirror images).
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/kinematics/chain.hpp"
+
+namespace teleop::kinematics::tiago_ik_detail {
+
+template <class S>
+using V3 = math::Vec3<S>;
+template <class S>
+using M3 = math::Mat3<S>;
+template <class S>
+using Joints = std::array<S, 7>;
+
+inline constexpr std::uint8_t kBranches = 8;
+
+/// The arm at q = 0, and the constants of its subproblems.
+template <class S>
+struct Geometry {
+  std::array<V3<S>, 7> h{};  ///< unit joint axes, chain base frame
+  std::array<V3<S>, 7> p{};  ///< a point on each axis [m]
+  V3<S> shoulder;            ///< axes 2 and 3 meet here [m]
+  V3<S> wrist;               ///< axes 5, 6 and 7 meet here [m]
+  V3<S> tool_from_wrist;     ///< wrist centre to grasping point, in the tool frame [m]
+  M3<S> tool_rotation0;      ///< tool rotation at q = 0
+  V3<S> v7;                  ///< a unit vector normal to h7, to read q7
+  // Elbow (circle-sphere) constants: |rot(h4, q4) pe - qe| = d, with pe = w - p4,
+  // qe = s - p4, reduces to rho cos(q4 - phi) = k4 - d^2 / 2.
+  S elbow_rho;
+  S elbow_phi;
+  S elbow_k4;  ///< (|pe|^2 + |qe|^2) / 2 - (h4.pe)(h4.qe) [m^2]
+  // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
+  S c23, c56;  ///< h2.h3, h5.h6
+  V3<S> n23, n56;
+  S a67;                        ///< h6.h7: the wrist's second circle is fixed
+  std::array<S, 7> lo{}, hi{};  ///< soft limits [rad]
+  S degenerate;                 ///< |k x p| / |p| below this: the angle is free
+};
+
+/// Midpoint of the common normal of two lines p_a + s h_a and p_b + t h_b (unit h).
+template <class S>
+V3<S> closest_point(const V3<S>& pa, const V3<S>& ha, const V3<S>& pb, const V3<S>& hb) noexcept {
+  const V3<S> w = pa - pb;
+  const S b = ha.dot(hb);
+  const S d = ha.dot(w);
+  const S e = hb.dot(w);
+  const S den = S(1) - b * b;
+  const S s = (b * e - d) / den;
+  const S t = (e - b * d) / den;
+  return (pa + ha * s + pb + hb * t) * math::from_double<S>(0.5);
+}
+
+template <class S>
+Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
+  Geometry<S> g{};
+  std::array<math::Pose<S>, 8> f{};
+  chain.frames(Joints<S>{}, f);
+  for (std::size_t i = 0; i < 7; ++i) {
+    g.h[i] = f[i].rotation * chain.axis(i);
+    g.p[i] = f[i].translation;
+    g.lo[i] = chain.lower(i);
+    g.hi[i] = chain.upper(i);
+  }
+  g.shoulder = closest_point(g.p[1], g.h[1], g.p[2], g.h[2]);
+  g.wrist = closest_point(g.p[4], g.h[4], g.p[5], g.h[5]);
+  g.tool_rotation0 = f[7].rotation;
+  g.tool_from_wrist = f[7].rotation.transpose() * (f[7].translation - g.wrist);
+  // Any unit normal of h7 reads q7; take the one from the largest cross product.
+  V3<S> v = g.h[6].cross(V3<S>(S(1), S(0), S(0)));
+  const V3<S> v2 = g.h[6].cross(V3<S>(S(0), S(1), S(0)));
+  if (v2.squaredNorm() > v.squaredNorm()) {
+    v = v2;
+  }
+  g.v7 = v / math::norm(v);
+
+  const V3<S> pe = g.wrist - g.p[3];
+  const V3<S> qe = g.shoulder - g.p[3];
+  const V3<S>& k = g.h[3];
+  const V3<S> pp = pe - k * k.dot(pe);
+  const S a = qe.dot(pp);
+  const S b = qe.dot(k.cross(pp));
+  g.elbow_rho = math::sqrt(a * a + b * b);
+  g.elbow_phi = math::atan2(b, a);
+  g.elbow_k4 = (pe.squaredNorm() + qe.squaredNorm()) / S(2) - k.dot(qe) * k.dot(pe);
+
+  g.c23 = g.h[1].dot(g.h[2]);
+  g.n23 = g.h[1].cross(g.h[2]);
+  g.c56 = g.h[4].dot(g.h[5]);
+  g.n56 = g.h[4].cross(g.h[5]);
+  g.a67 = g.h[5].dot(g.h[6]);
+  g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
+  return g;
+}
+
+/// Angle theta with rot(k, theta) p parallel to q in the plane normal to k (subproblem 1,
+/// for vectors already known to lie on one circle). When p lies on the axis every angle
+/// works: `fallback` is returned, which keeps the answer continuous through the singularity.
+template <class S>
+S circle_angle(const V3<S>& p, const V3<S>& q, const V3<S>& k, S fallback, S degenerate) noexcept {
+  const V3<S> pp = p - k * k.dot(p);
+  const V3<S> qp = q - k * k.dot(q);
+  if (pp.squaredNorm() <= degenerate * degenerate * p.squaredNorm()) {
+    return fallback;
+  }
+  return math::atan2(k.dot(pp.cross(qp)), pp.dot(qp));
+}
+
+/// The two meeting points x of the circles {rot(k1, .) p1} and {rot(k2, .) p2}, |p1| = |p2|,
+/// (subproblem 2 through the common sphere). `reach` >= 0 when they meet (dimensionless:
+/// gamma^2 / |p|^2); below 0 the circles miss and both x are the nearest point.
+template <class S>
+struct CirclePoints {
+  std::array<V3<S>, 2> x;
+  S reach;
+};
+
+template <class S>
+CirclePoints<S> circle_points(const V3<S>& p1, const V3<S>& p2, const V3<S>& k1, const V3<S>& k2,
+                              S c, const V3<S>& n) noexcept {
+  const S a1 = k1.dot(p1);
+  const S a2 = k2.dot(p2);
+  const S one_minus_c2 = S(1) - c * c;
+  const S alpha = (a1 - c * a2) / one_minus_c2;
+  const S beta = (a2 - c * a1) / one_minus_c2;
+  const S r2 = (p1.squaredNorm() + p2.squaredNorm()) / S(2);
+  const S in_plane = alpha * alpha + beta * beta + S(2) * alpha * beta * c;
+  const S gamma2 = (r2 - in_plane) / one_minus_c2;
+  const V3<S> base = k1 * alpha + k2 * beta;
+  const S gamma = math::safe_sqrt(gamma2);
+  CirclePoints<S> out{{base + n * gamma, base - n * gamma}, S(0)};
+  out.reach = r2 > S(0) ? gamma2 / r2 : S(0);
+  return out;
+}
+
+/// One candidate answer for a fixed q1: joints wrapped into (or as near as possible to) the
+/// soft limits, its smallest limit margin and its reach (both >= 0 when it is an exact,
+/// in-limit solution), and the branch it belongs to.
+template <class S>
+struct Candidate {
+  Joints<S> q{};
+  S margin = S(0);  ///< min distance to a soft limit [rad]; < 0 outside
+  S reach = S(0);   ///< min of the elbow and shoulder reach measures; < 0 out of reach
+  std::uint8_t branch = 0;
+  bool complete = true;  ///< false: q holds only q1; margin and reach bound the true ones
+  /// The figure every search step maximises: feasible exactly when >= 0.
+  S score() const noexcept { return math::min(margin, reach); }
+  bool feasible() const noexcept { return complete && !(margin < S(0)) && !(reach < S(0)); }
+};
+
+/// Wraps theta [rad] by 2 pi into [lo, hi] when it can be; otherwise to the side nearest
+/// the range. Returns the wrapped value; `margin` gets its distance to the nearer limit.
+template <class S>
+S fit_to_limits(S theta, S lo, S hi, S& margin) noexcept {
+  const S two_pi = S(2) * math::pi<S>();
+  S best = theta;
+  S best_margin = math::min(theta - lo, hi - theta);
+  const std::array<S, 2> shifted{theta - two_pi, theta + two_pi};
+  for (const S t : shifted) {
+    const S m = math::min(t - lo, hi - t);
+    if (m > best_margin) {
+      best = t;
+      best_margin = m;
+    }
+  }
+  margin = best_margin;
+  return best;
+}
+
+/// What the elbow stage leaves for the rest: q1's rotation, the wrist centre with joint 1
+/// undone, and the two elbow angles.
+template <class S>
+struct ElbowStage {
+  M3<S> r1;
+  V3<S> wrist_q1;  ///< w' = R1^T (w_target - p1) + p1 [m]
+  std::array<S, 2> q4;
+  S reach;  ///< 1 - |cos(q4 - phi)| demanded; < 0: the wrist centre is out of the elbow's reach
+};
+
+template <class S>
+ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1) noexcept {
+  ElbowStage<S> e;
+  e.r1 = math::axis_angle_to_matrix(g.h[0], q1);
+  e.wrist_q1 = e.r1.transpose() * V3<S>(wrist_target - g.p[0]) + g.p[0];
+  const S d2 = (e.wrist_q1 - g.shoulder).squaredNorm();
+  const S ratio = (g.elbow_k4 - d2 / S(2)) / g.elbow_rho;
+  e.reach = S(1) - math::abs(ratio);
+  const S delta = math::safe_acos(ratio);
+  e.q4[0] = math::wrap_angle(g.elbow_phi + delta);
+  e.q4[1] = math::wrap_angle(g.elbow_phi - delta);
+  return e;
+}
+
+/// The shoulder pair (q2, q3) for one elbow angle: two solutions.
+template <class S>
+struct ShoulderStage {
+  std::array<S, 2> q2, q3;
+  S reach;
+};
+
+template <class S>
+ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S q4,
+                                const Joints<S>& ref) noexcept {
+  const V3<S> x4 = g.p[3] + math::axis_angle_to_matrix(g.h[3], q4) * V3<S>(g.wrist - g.p[3]);
+  const V3<S> p1 = e.wrist_q1 - g.shoulder;  // rot(h2, -q2) p1 = rot(h3, q3) p2
+  const V3<S> p2 = x4 - g.shoulder;
+  const CirclePoints<S> c = circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
+  ShoulderStage<S> s;
+  s.reach = c.reach;
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.q2[i] = -circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
+    s.q3[i] = circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
+  }
+  return s;
+}
+
+/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions.
+template <class S>
+struct WristStage {
+  std::array<S, 2> q5, q6, q7;
+};
+
+template <class S>
+WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref) noexcept {
+  const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
+  const CirclePoints<S> c = circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
+  WristStage<S> w;
+  const V3<S> target7 = r567 * g.v7;
+  for (std::size_t i = 0; i < 2; ++i) {
+    w.q5[i] = -circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
+    w.q6[i] = circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
+    const M3<S> r56 =
+        math::axis_angle_to_matrix(g.h[4], w.q5[i]) * math::axis_angle_to_matrix(g.h[5], w.q6[i]);
+    w.q7[i] = circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
+  }
+  return w;
+}
+
+/// Wraps every joint into its limits and fills margin and reach.
+template <class S>
+void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
+  S margin = S(0);
+  c.margin = math::from_double<S>(1e9);
+  for (std::size_t i = 0; i < 7; ++i) {
+    c.q[i] = fit_to_limits(c.q[i], g.lo[i], g.hi[i], margin);
+    c.margin = math::min(c.margin, margin);
+  }
+  c.reach = reach;
+}
+
+/// Squared joint-space distance [rad^2], the measure "nearest to q_prev" uses.
+template <class S>
+S distance2(const Joints<S>& a, const Joints<S>& b) noexcept {
+  S d = S(0);
+  for (std::size_t i = 0; i < 7; ++i) {
+    d += math::square(a[i] - b[i]);
+  }
+  return d;
+}
+
+/// The target as the closed form needs it: wrist centre [m] and R1...R7 = R_t R_tool0^T.
+template <class S>
+struct WristTarget {
+  V3<S> wrist;
+  M3<S> rotation;
+};
+
+template <class S>
+WristTarget<S> wrist_target(const Geometry<S>& g, const math::Pose<S>& target) noexcept {
+  return WristTarget<S>{target.translation - target.rotation * g.tool_from_wrist,
+                        target.rotation * g.tool_rotation0.transpose()};
+}
+
+/// Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the wrist one.
+template <class S>
+Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
+                      std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
+                      const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw) noexcept {
+  const M3<S> r4 = e.r1 * math::axis_angle_to_matrix(g.h[1], sh.q2[is]) *
+                   math::axis_angle_to_matrix(g.h[2], sh.q3[is]) *
+                   math::axis_angle_to_matrix(g.h[3], e.q4[ie]);
+  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+  if (iw_nearest != nullptr) {
+    // Greedy: the wrist solution nearest the reference (each wraps into its limits first).
+    S best = S(0);
+    for (std::size_t i = 0; i < 2; ++i) {
+      S m = S(0);
+      const S d = math::square(fit_to_limits(w.q5[i], g.lo[4], g.hi[4], m) - ref[4]) +
+                  math::square(fit_to_limits(w.q6[i], g.lo[5], g.hi[5], m) - ref[5]) +
+                  math::square(fit_to_limits(w.q7[i], g.lo[6], g.hi[6], m) - ref[6]);
+      if (i == 0 || d < best) {
+        best = d;
+        iw = i;
+      }
+    }
+    *iw_nearest = iw;
+  }
+  Candidate<S> c;
+  c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
+  c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+  finish(g, c, math::min(e.reach, sh.reach));
+  return c;
+}
+
+/// All 8 branches at q1 (out[b] is branch b). `ref` resolves the free angles at singularities.
+/// A subtree whose first joints already fail (elbow or shoulder out of reach, q4 or q2/q3
+/// outside the limits) is not finished: its candidates keep complete = false and a score
+/// that bounds the true one from above, which is all the scan and the ranking need.
+template <class S>
+void solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<S>& ref,
+               std::array<Candidate<S>, kBranches>& out) noexcept {
+  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+  const auto partial = [&](std::size_t first, std::size_t stride, S margin, S reach) {
+    for (std::size_t b = first; b < kBranches; b += stride) {
+      out[b].q[0] = q1;
+      out[b].margin = margin;
+      out[b].reach = reach;
+      out[b].branch = static_cast<std::uint8_t>(b);
+      out[b].complete = false;
+    }
+  };
+  S m4 = S(0);
+  S m2 = S(0);
+  S m3 = S(0);
+  for (std::size_t ie = 0; ie < 2; ++ie) {
+    const S q4 = fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
+    if (e.reach < S(0) || m4 < S(0)) {
+      partial(ie, 2, m4, e.reach);
+      continue;
+    }
+    const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
+    const S reach = math::min(e.reach, sh.reach);
+    for (std::size_t is = 0; is < 2; ++is) {
+      const S q2 = fit_to_limits(sh.q2[is], g.lo[1], g.hi[1], m2);
+      const S q3 = fit_to_limits(sh.q3[is], g.lo[2], g.hi[2], m3);
+      const S m = math::min(m4, math::min(m2, m3));
+      if (reach < S(0) || m < S(0)) {
+        partial(ie | (is << 1U), 4, m, reach);
+        continue;
+      }
+      const M3<S> r4 = e.r1 * math::axis_angle_to_matrix(g.h[1], q2) *
+                       math::axis_angle_to_matrix(g.h[2], q3) *
+                       math::axis_angle_to_matrix(g.h[3], q4);
+      const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+      for (std::size_t iw = 0; iw < 2; ++iw) {
+        Candidate<S>& c = out[ie | (is << 1U) | (iw << 2U)];
+        c.q = {q1, q2, q3, q4, w.q5[iw], w.q6[iw], w.q7[iw]};
+        c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+        c.complete = true;
+        finish(g, c, reach);
+      }
+    }
+  }
+}
+
+/// One branch at q1: what the 1-D searches evaluate.
+template <class S>
+Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, std::uint8_t branch,
+                          const Joints<S>& ref) noexcept {
+  const std::size_t ie = branch & 1U;
+  const std::size_t is = (branch >> 1U) & 1U;
+  const std::size_t iw = (branch >> 2U) & 1U;
+  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
+  return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw);
+}
+
+/// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
+/// branch's work. Exact for small steps, where the nearest branch is the one `ref` is on.
+template <class S>
+Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
+                           const Joints<S>& ref) noexcept {
+  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+  S m = S(0);
+  const std::size_t ie = math::abs(fit_to_limits(e.q4[1], g.lo[3], g.hi[3], m) - ref[3]) <
+                                 math::abs(fit_to_limits(e.q4[0], g.lo[3], g.hi[3], m) - ref[3])
+                             ? 1U
+                             : 0U;
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
+  std::size_t is = 0;
+  S best = S(0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const S d = math::square(fit_to_limits(sh.q2[i], g.lo[1], g.hi[1], m) - ref[1]) +
+                math::square(fit_to_limits(sh.q3[i], g.lo[2], g.hi[2], m) - ref[2]);
+    if (i == 0 || d < best) {
+      best = d;
+      is = i;
+    }
+  }
+  std::size_t iw = 0;
+  return assemble(g, t, q1, e, ie, sh, is, ref, &iw, iw);
+}
+
+}  // namespace teleop::kinematics::tiago_ik_detail

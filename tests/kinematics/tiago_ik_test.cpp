@@ -1,0 +1,385 @@
+// TIAGo profile data and the analytic TIAGo arm IK (issue 2): FK/IK round trips on random
+// in-limit configurations for both arms in double and float, continuity along target paths,
+// and the statuses and outputs for unreachable, NaN and degenerate targets.
+
+#include "firmware/kinematics/tiago_ik.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include "firmware/robots/tiago.hpp"
+
+namespace teleop::kinematics {
+namespace {
+
+using robots::kLeft;
+using robots::kRight;
+using robots::kTiagoSpec;
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+/// Loop sizes scale with TELEOP_TEST_SCALE (the ASan preset sets 0.1).
+int scaled(int n) {
+  const char* s = std::getenv("TELEOP_TEST_SCALE");
+  const double f = s != nullptr ? std::atof(s) : 1.0;
+  const int m = static_cast<int>(n * (f > 0.0 ? f : 1.0));
+  return m < 1 ? 1 : m;
+}
+
+template <class S>
+std::array<S, 7> random_in_limits(const ChainKinematics<S, 7>& chain, std::mt19937_64& rng) {
+  std::array<S, 7> q{};
+  for (std::size_t i = 0; i < 7; ++i) {
+    std::uniform_real_distribution<double> u(math::to_double(chain.lower(i)),
+                                             math::to_double(chain.upper(i)));
+    q[i] = math::from_double<S>(u(rng));
+  }
+  return q;
+}
+
+math::Pose<double> origin(double x, double y, double z, double r, double p, double yaw) {
+  return math::pose_from_origin<double>({{x, y, z}, {r * kDeg, p * kDeg, yaw * kDeg}});
+}
+
+double pose_distance(const math::Pose<double>& a, const math::Pose<double>& b) {
+  return (a.translation - b.translation).norm() + (a.rotation - b.rotation).norm();
+}
+
+TEST(TiagoProfile, ToolTransform_EqualsTheComposedUrdfChain) {
+  // arm_7_link -> arm_tool_link -> wrist_ft_link -> wrist_ft_tool_link -> gripper_link ->
+  // gripper_grasping_frame, as the xacros give them (right arm, reflect = 1).
+  const math::Pose<double> composed =
+      origin(0, 0, 0.046, 90, -90, 180) * origin(0.0157 * 0.5, 0, 0, 90, 0, 90) *
+      origin(0, 0, 0.0157 * 0.5 + 0.00975 * 0.5, -90, -90, 0) * origin(0.01, 0, 0, 90, 90, -90) *
+      origin(0, 0, -0.13, -90, 90, 0);
+  const auto tool = math::pose_from_origin<double>(kTiagoSpec.arms[kRight].tool);
+  EXPECT_LT(pose_distance(composed, tool), 1e-12);
+  EXPECT_NEAR(robots::tiago_detail::kGraspOffsetM, 0.206575, 1e-12);
+}
+
+TEST(TiagoProfile, Arms_AreMirrorImagesAtEqualJoints) {
+  const ChainKinematics<double, 7> left(kTiagoSpec.arms[kLeft]);
+  const ChainKinematics<double, 7> right(kTiagoSpec.arms[kRight]);
+  const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  std::mt19937_64 rng(7);
+  for (int n = 0; n < 200; ++n) {
+    const auto q = random_in_limits(right, rng);
+    const auto l = left.fk(q);
+    const auto r = right.fk(q);
+    EXPECT_LT((l.translation - m * r.translation).norm(), 1e-12);
+    EXPECT_LT((l.rotation - m * r.rotation * m).norm(), 1e-12);
+  }
+}
+
+TEST(TiagoProfile, Geometry_MatchesTheDescription) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  std::array<math::Pose<double>, 8> f{};
+  ik.chain().frames({}, f);
+  // Shoulder (2 x 3) to elbow axis 0.3121 m, elbow axis to wrist centre 0.3126 m (ROBOTS.md).
+  EXPECT_NEAR(f[4].translation.x() - f[3].translation.x(), -0.027, 1e-12);
+  EXPECT_NEAR((f[7].translation - f[5].translation).norm(), 0.206575, 1e-12);
+  EXPECT_NEAR(ik.chain().lower(0), -67.5 * kDeg + 0.07, 1e-12);
+  EXPECT_NEAR(ik.chain().upper(2), 225.0 * kDeg - 0.07, 1e-12);
+  EXPECT_NEAR(ik.chain().upper(5), 81.0 * kDeg - 0.02, 1e-12);
+}
+
+TEST(TiagoProfile, HomePose_IsWellInsideTheSoftLimits) {
+  for (const std::size_t side : {kLeft, kRight}) {
+    const ChainKinematics<double, 7> chain(kTiagoSpec.arms[side]);
+    for (std::size_t i = 0; i < 7; ++i) {
+      const double q = kTiagoSpec.home_q_rad[side][i];
+      EXPECT_GE(q - chain.lower(i), 0.25) << "joint " << i + 1;
+      EXPECT_GE(chain.upper(i) - q, 0.25) << "joint " << i + 1;
+    }
+    // The grasping point is in front of the torso and below the shoulder.
+    const auto home = chain.fk(kTiagoSpec.home_q_rad[side]);
+    EXPECT_GT(home.translation.x(), 0.25);
+    EXPECT_LT(home.translation.z(), 0.0);
+  }
+}
+
+/// Round trip: FK of random in-limit joints, solved cold (seed = mid-range).
+template <class S>
+void round_trip(std::size_t side, int count, double pos_tol, double rot_tol, double min_rate) {
+  const TiagoArmIk<S> ik(kTiagoSpec.arms[side]);
+  std::mt19937_64 rng(1234 + side);
+  int solved = 0;
+  double worst_p = 0.0;
+  double worst_r = 0.0;
+  for (int n = 0; n < count; ++n) {
+    const auto q = random_in_limits(ik.chain(), rng);
+    const math::Pose<S> target = ik.chain().fk(q);
+    const IkResult<S, 7> r = ik.solve(target, ik.mid_range());
+    ASSERT_TRUE(ik.chain().within_limits(r.q)) << "sample " << n;
+    if (r.status == IkStatus::kSolved) {
+      ++solved;
+      double pe = 0.0;
+      double re = 0.0;
+      {
+        S p{};
+        S o{};
+        pose_error(ik.chain(), r.q, target, p, o);
+        pe = math::to_double(p);
+        re = math::to_double(o);
+      }
+      worst_p = std::max(worst_p, pe);
+      worst_r = std::max(worst_r, re);
+    }
+  }
+  const double rate = static_cast<double>(solved) / count;
+  std::printf("[ tiago %s %s ] solved %d / %d (%.5f), worst %.3g m %.3g rad\n",
+              side == kLeft ? "left" : "right", sizeof(S) == 8 ? "double" : "float", solved, count,
+              rate, worst_p, worst_r);
+  EXPECT_GE(rate, min_rate);
+  EXPECT_LT(worst_p, pos_tol);
+  EXPECT_LT(worst_r, rot_tol);
+}
+
+TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenDoubleRightArm) {
+  round_trip<double>(kRight, scaled(100000), 1e-9, 1e-9, 0.999);
+}
+
+TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenDoubleLeftArm) {
+  round_trip<double>(kLeft, scaled(100000), 1e-9, 1e-9, 0.999);
+}
+
+TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenFloatRightArm) {
+  round_trip<float>(kRight, scaled(20000), 1e-4, 1e-4, 0.995);
+}
+
+TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenFloatLeftArm) {
+  round_trip<float>(kLeft, scaled(20000), 1e-4, 1e-4, 0.995);
+}
+
+TEST(TiagoIk, WarmSolve_ReturnsThePreviousJoints_WhenTargetIsTheirPose) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  std::mt19937_64 rng(99);
+  for (int n = 0; n < 1000; ++n) {
+    const auto q = random_in_limits(ik.chain(), rng);
+    const auto r = ik.solve(ik.chain().fk(q), q);
+    ASSERT_EQ(r.status, IkStatus::kSolved);
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_NEAR(r.q[i], q[i], 1e-7) << "joint " << i + 1 << " sample " << n;
+    }
+  }
+}
+
+/// Walks a target path with warm starts; checks every step is solved and continuous.
+/// max_ratio bounds |dq|_inf against the target step (|dp| + 0.2 m * |dR| as a length).
+void walk(const TiagoArmIk<double>& ik, const std::array<double, 7>& q0,
+          const std::function<math::Pose<double>(double)>& path, int steps, double max_ratio,
+          double& worst_ratio) {
+  std::array<double, 7> q = q0;
+  math::Pose<double> prev = path(0.0);
+  worst_ratio = 0.0;
+  for (int i = 1; i <= steps; ++i) {
+    const math::Pose<double> target = path(static_cast<double>(i) / steps);
+    const auto r = ik.solve(target, q);
+    ASSERT_EQ(r.status, IkStatus::kSolved) << "step " << i;
+    ASSERT_TRUE(ik.chain().within_limits(r.q));
+    double dq = 0.0;
+    for (std::size_t j = 0; j < 7; ++j) {
+      dq = std::max(dq, std::abs(r.q[j] - q[j]));
+    }
+    const double dx = (target.translation - prev.translation).norm() +
+                      0.2 * math::rotation_angle_between(prev.rotation, target.rotation);
+    worst_ratio = std::max(worst_ratio, dq / dx);
+    ASSERT_LT(dq / dx, max_ratio) << "step " << i << " dq " << dq << " dx " << dx;
+    q = r.q;
+    prev = target;
+  }
+}
+
+TEST(TiagoIk, Continuity_JointStepsBounded_AlongLinesFromHome) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  const math::Pose<double> home = ik.chain().fk(home_q);
+  const std::array<Eigen::Vector3d, 6> dirs{Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(-1, 0, 0),
+                                            Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, -1, 0),
+                                            Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)};
+  for (const auto& d : dirs) {
+    double worst = 0.0;
+    // 0.25 m in 1 mm steps: a fast hand at 500 Hz moves about this much per tick.
+    walk(
+        ik, home_q,
+        [&](double s) {
+          math::Pose<double> p = home;
+          p.translation += d * (0.25 * s);
+          return p;
+        },
+        250, 60.0, worst);
+    std::printf("[ line %+.0f %+.0f %+.0f ] worst |dq|/|dx| = %.2f rad/m\n", d.x(), d.y(), d.z(),
+                worst);
+  }
+}
+
+TEST(TiagoIk, Continuity_JointStepsBounded_AlongCirclesWithRotation) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  const math::Pose<double> home = ik.chain().fk(home_q);
+  double worst = 0.0;
+  walk(
+      ik, home_q,
+      [&](double s) {
+        const double a = 2.0 * 3.14159265358979323846 * s;
+        math::Pose<double> p = home;
+        p.translation += Eigen::Vector3d(0, 0.12 * std::sin(a), 0.12 * (std::cos(a) - 1.0));
+        p.rotation = home.rotation * math::rot_x(0.6 * std::sin(a));
+        return p;
+      },
+      1000, 60.0, worst);
+  std::printf("[ circle ] worst |dq|/|dx| = %.2f rad/m\n", worst);
+}
+
+TEST(TiagoIk, Continuity_NoBranchFlip_ThroughNearWristSingularity) {
+  // q6 passes close to 0, where axes 5 and 7 line up: q5 and q7 may turn fast but stay
+  // continuous and the path is solved throughout.
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  std::array<double, 7> q0 = kTiagoSpec.home_q_rad[kRight];
+  q0[4] = 0.3;
+  q0[5] = 0.4;
+  std::array<double, 7> q1 = q0;
+  q1[5] = -0.4;
+  q1[4] = 0.35;
+  double worst = 0.0;
+  walk(
+      ik, q0,
+      [&](double s) {
+        std::array<double, 7> q{};
+        for (std::size_t i = 0; i < 7; ++i) {
+          q[i] = q0[i] + s * (q1[i] - q0[i]);
+        }
+        return ik.chain().fk(q);
+      },
+      400, 200.0, worst);
+  std::printf("[ wrist singular ] worst |dq|/|dx| = %.2f rad/m\n", worst);
+}
+
+TEST(TiagoIk, Continuity_StaysSolved_WhileStretchingToFullReach) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  std::array<double, 7> far = home_q;
+  far[3] = 0.0;  // elbow straight: the elbow singularity
+  const math::Pose<double> a = ik.chain().fk(home_q);
+  const math::Pose<double> b = ik.chain().fk(far);
+  double worst = 0.0;
+  walk(
+      ik, home_q,
+      [&](double s) {
+        math::Pose<double> p = a;
+        p.translation = a.translation + s * (b.translation - a.translation);
+        return p;
+      },
+      300, 1e9, worst);
+}
+
+TEST(TiagoIk, OutOfReach_ReturnsNearestReachablePose) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  math::Pose<double> target = ik.chain().fk(home_q);
+  target.translation = Eigen::Vector3d(1.6, -0.3, -0.2);  // 1.6 m ahead: far out of reach
+  const auto r = ik.solve(target, home_q);
+  EXPECT_EQ(r.status, IkStatus::kOutOfReach);
+  EXPECT_TRUE(ik.chain().within_limits(r.q));
+  // Nearest: the arm is stretched toward the target (1.6 m minus the ~1 m reach).
+  EXPECT_LT(r.position_error_m, 0.75);
+  EXPECT_GT(r.position_error_m, 0.4);
+  const auto p = ik.chain().fk(r.q).translation;
+  EXPECT_GT(p.x(), 0.7);
+}
+
+TEST(TiagoIk, UnreachableOrientation_ReturnsNearestWithinLimits) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  math::Pose<double> target = ik.chain().fk(home_q);
+  // Close to the torso and pointing back into it: no in-limit posture reaches it.
+  target.translation = Eigen::Vector3d(0.05, -0.2, -0.25);
+  target.rotation = math::rot_z(3.14159265358979323846) * target.rotation;
+  const auto r = ik.solve(target, home_q);
+  EXPECT_NE(r.status, IkStatus::kSolved);
+  EXPECT_NE(r.status, IkStatus::kInvalidInput);
+  EXPECT_TRUE(ik.chain().within_limits(r.q));
+}
+
+TEST(TiagoIk, InvalidInput_KeepsThePreviousJoints_WhenTargetHasNaN) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  math::Pose<double> target = ik.chain().fk(home_q);
+  target.translation.y() = std::numeric_limits<double>::quiet_NaN();
+  const auto r = ik.solve(target, home_q);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  EXPECT_EQ(r.q, home_q);
+  target = ik.chain().fk(home_q);
+  target.rotation(1, 2) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ik.solve(target, home_q).status, IkStatus::kInvalidInput);
+}
+
+TEST(TiagoIk, InvalidInput_WhenRotationIsNotOrthonormal) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  math::Pose<double> target = ik.chain().fk(home_q);
+  target.rotation *= 1.1;  // scaled
+  EXPECT_EQ(ik.solve(target, home_q).status, IkStatus::kInvalidInput);
+  target = ik.chain().fk(home_q);
+  target.rotation.col(2) = -target.rotation.col(2);  // a reflection
+  EXPECT_EQ(ik.solve(target, home_q).status, IkStatus::kInvalidInput);
+  target.rotation = Eigen::Matrix3d::Zero();
+  EXPECT_EQ(ik.solve(target, home_q).status, IkStatus::kInvalidInput);
+}
+
+TEST(TiagoIk, InvalidInput_ClampsPreviousJointsIntoLimits) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  math::Pose<double> target;
+  target.translation.x() = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 7> q_prev{};
+  q_prev.fill(10.0);
+  q_prev[3] = std::numeric_limits<double>::quiet_NaN();
+  const auto r = ik.solve(target, q_prev);
+  EXPECT_EQ(r.status, IkStatus::kInvalidInput);
+  EXPECT_TRUE(ik.chain().within_limits(r.q));
+  EXPECT_DOUBLE_EQ(r.q[0], ik.chain().upper(0));
+}
+
+TEST(TiagoIk, NonFinitePreviousJoints_StillSolveAValidTarget) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  std::array<double, 7> q_prev{};
+  q_prev.fill(std::numeric_limits<double>::quiet_NaN());
+  const auto r = ik.solve(ik.chain().fk(home_q), q_prev);
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+  EXPECT_TRUE(ik.chain().within_limits(r.q));
+}
+
+TEST(TiagoIk, SlightlyNonOrthonormalRotation_IsSolved) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const auto home_q = kTiagoSpec.home_q_rad[kRight];
+  math::Pose<double> target = ik.chain().fk(home_q);
+  target.rotation(0, 1) += 1e-5;  // float-rounding-sized error from a VR pipeline
+  const auto r = ik.solve(target, home_q);
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+}
+
+TEST(TiagoIk, DegenerateTargets_AtSingularConfigurations_AreSolved) {
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  std::array<double, 7> q = kTiagoSpec.home_q_rad[kRight];
+  q[5] = 0.0;  // wrist singular: axes 5 and 7 aligned
+  auto r = ik.solve(ik.chain().fk(q), q);
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+  EXPECT_NEAR(r.q[4], q[4], 1e-9);  // the free angle is resolved by continuity
+  r = ik.solve(ik.chain().fk(q), ik.mid_range());
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+  q = kTiagoSpec.home_q_rad[kRight];
+  q[3] = 0.0;  // elbow straight
+  r = ik.solve(ik.chain().fk(q), ik.mid_range());
+  EXPECT_EQ(r.status, IkStatus::kSolved);
+}
+
+}  // namespace
+}  // namespace teleop::kinematics
