@@ -252,7 +252,7 @@ TEST(MeasureTable, FindAndReadByName) {
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(measure_value(m, *e), 7.0);
   EXPECT_EQ(find_measure("no_such_measure"), nullptr);
-  static_assert(find_measure("coordinated_s") != nullptr);
+  EXPECT_NE(find_measure("coordinated_s"), nullptr);
 }
 
 }  // namespace
