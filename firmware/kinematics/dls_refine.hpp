@@ -40,11 +40,17 @@ IkStatus classify(S position_error_m, S orientation_error_rad, const IkTolerance
 }
 
 /// Refines `q` toward `target` (tool pose in the chain base frame). q stays inside the soft
-/// limits throughout; the result carries the final errors and status.
+/// limits throughout; the result carries the final errors and status. The damping is
+/// lambda^2 = damping^2 + error_damping |e|^2 (e the weighted 6-D error [m]): with
+/// error_damping > 0 it is Levenberg-Marquardt-like (Sugihara 2011), large far from the
+/// target where the linearisation is poor and vanishing near it, so that the last
+/// iterations converge quadratically to working precision. `converge` stops the iteration;
+/// `tol` classifies the answer.
 template <class S, std::size_t N>
-IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
-                          std::array<S, N> q, const DlsConfig<S>& cfg,
-                          const IkTolerance<S>& tol) noexcept {
+IkResult<S, N> dls_refine_adaptive(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                                   std::array<S, N> q, const DlsConfig<S>& cfg, S error_damping,
+                                   const IkTolerance<S>& converge,
+                                   const IkTolerance<S>& tol) noexcept {
   constexpr int kN = static_cast<int>(N);
   for (std::size_t i = 0; i < N; ++i) {
     q[i] = math::clamp(q[i], chain.lower(i), chain.upper(i));
@@ -57,7 +63,7 @@ IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S
     const math::Vec3<S> ep = target.translation - p;
     const math::Vec3<S> eo =
         math::rotation_log(math::Mat3<S>(target.rotation * f[N].rotation.transpose()));
-    if (math::norm(ep) <= tol.position_m && math::norm(eo) <= tol.orientation_rad) {
+    if (math::norm(ep) <= converge.position_m && math::norm(eo) <= converge.orientation_rad) {
       break;
     }
     math::Mat<S, 6, kN> j;
@@ -72,7 +78,7 @@ IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S
     e.template head<3>() = ep;
     e.template tail<3>() = eo * w;
     math::Mat<S, 6, 6> a = j * j.transpose();
-    const S lambda2 = cfg.damping * cfg.damping;
+    const S lambda2 = cfg.damping * cfg.damping + error_damping * e.squaredNorm();
     for (int i = 0; i < 6; ++i) {
       a(i, i) += lambda2;
     }
@@ -92,6 +98,14 @@ IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S
   pose_error(chain, q, target, r.position_error_m, r.orientation_error_rad);
   r.status = classify(r.position_error_m, r.orientation_error_rad, tol);
   return r;
+}
+
+/// Refines `q` toward `target` with constant damping; stops once within `tol`.
+template <class S, std::size_t N>
+IkResult<S, N> dls_refine(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                          std::array<S, N> q, const DlsConfig<S>& cfg,
+                          const IkTolerance<S>& tol) noexcept {
+  return dls_refine_adaptive(chain, target, q, cfg, S(0), tol, tol);
 }
 
 }  // namespace teleop::kinematics

@@ -1,0 +1,137 @@
+#pragma once
+// IK of the Unitree G1 arm. Its wrist is not spherical (pitch and yaw axes 46 mm apart) and
+// its shoulder only nearly so (13.8 / 6.2 mm offsets), so no closed form exists. The exact
+// S-R-S closed form of its nearest S-R-S model (same axis directions, axes 1-3 and 5-7 moved
+// to meet in their least-squares centres) gives seeds that a fixed-iteration damped-least-
+// squares refinement with joint limits brings onto the exact chain. Seeds, in this order,
+// until one converges: q_prev itself when its pose is near the target (tracking), the model's
+// branch nearest q_prev at the previous arm angle, then the model at 7 more arm angles
+// psi_prev + k pi/4. Worst case: 8 seeds x kIterations DLS steps. docs/ik.md.
+
+#include <array>
+
+#include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/detail/ik_input.hpp"
+#include "firmware/kinematics/detail/srs_core.hpp"
+#include "firmware/kinematics/dls_refine.hpp"
+#include "firmware/kinematics/ik_result.hpp"
+#include "firmware/robots/robot_spec.hpp"
+
+namespace teleop::kinematics {
+
+template <class S>
+class G1ArmIk {
+ public:
+  using Joints = std::array<S, 7>;
+
+  /// DLS steps from each seed.
+  static constexpr int kIterations = 16;
+  /// Seeds at most: q_prev, the model at psi_prev, the model at 7 more arm angles.
+  static constexpr int kMaxSeeds = 9;
+  /// q_prev seeds the refinement directly when its pose is this near the target
+  /// [m, weighted with kOrientationScaleM per rad].
+  static constexpr double kWarmRadiusM = 0.08;
+  static constexpr double kOrientationScaleM = 0.2;
+
+  /// Converts the spec once: the exact chain and its S-R-S model.
+  explicit G1ArmIk(const robots::ArmSpec& spec) noexcept
+      : chain_(spec),
+        model_geometry_(detail::srs_geometry_from_chain(chain_, true)),
+        model_(model_geometry_, lowers(chain_), uppers(chain_)) {}
+
+  /// target: grasping-point pose in the torso_link frame; q_prev: previous joints or a
+  /// mid-range seed [rad]. Bounded work; q always inside the soft limits. When no seed
+  /// converges, the best answer found (least weighted error) is returned with its status.
+  IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
+    const Joints q0 = detail::sanitize_seed(chain_, q_prev);
+    if (!detail::valid_target(target)) {
+      return detail::invalid_input_result(q0);
+    }
+    IkResult<S, 7> best;
+    bool have = false;
+    const auto attempt = [&](const Joints& seed) {
+      const IkResult<S, 7> r = refine(target, seed);
+      if (!have || weighted(r) < weighted(best)) {
+        best = r;
+        have = true;
+      }
+      return r.status == IkStatus::kSolved;
+    };
+    S pe = S(0);
+    S oe = S(0);
+    pose_error(chain_, q0, target, pe, oe);
+    if (pe + math::from_double<S>(kOrientationScaleM) * oe <= math::from_double<S>(kWarmRadiusM) &&
+        attempt(q0)) {
+      return best;
+    }
+    const detail::SrsSetup<S> setup = model_.setup(target, q0);
+    detail::SrsCandidate<S> c = model_.best_at_previous(setup, q0);
+    if (!c.feasible) {
+      c = model_.best_in_intervals(setup, q0);
+    }
+    if (!c.feasible) {
+      c = model_.least_violating(setup, q0);
+    }
+    if (attempt(c.q)) {
+      return best;
+    }
+    for (int k = 1; k < kMaxSeeds - 1; ++k) {
+      // psi_prev + pi/4, - pi/4, + pi/2, - pi/2, ...: nearest the previous arm angle first.
+      const int m = (k + 1) / 2;
+      const S offset = S(k % 2 == 1 ? m : -m) * math::pi<S>() / S(4);
+      if (attempt(model_.best_at_offset(setup, offset, q0).q)) {
+        return best;
+      }
+    }
+    return best;
+  }
+
+  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+
+  /// The S-R-S model the seeds come from (for tests and docs).
+  const detail::SrsGeometry<S>& model() const noexcept { return model_geometry_; }
+
+  /// Tolerances of kSolved: 1e-7 m / 1e-7 rad in double, 1e-4 in float.
+  static IkTolerance<S> tolerance() noexcept {
+    const double t = is_double() ? 1e-7 : 1e-4;
+    return {math::from_double<S>(t), math::from_double<S>(t)};
+  }
+
+ private:
+  static constexpr bool is_double() noexcept { return math::ScalarTraits<S>::kEpsilon < 1e-10; }
+
+  IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed) const noexcept {
+    // Levenberg-Marquardt-like damping (large far away, vanishing near the answer) so that
+    // the last steps converge quadratically to working precision.
+    const DlsConfig<S> cfg{kIterations, math::from_double<S>(1e-6),
+                           math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.3)};
+    const double c = is_double() ? 1e-13 : 2e-6;
+    const IkTolerance<S> converge{math::from_double<S>(c), math::from_double<S>(c)};
+    return dls_refine_adaptive(chain_, target, seed, cfg, S(1), converge, tolerance());
+  }
+
+  static S weighted(const IkResult<S, 7>& r) noexcept {
+    return r.position_error_m + math::from_double<S>(kOrientationScaleM) * r.orientation_error_rad;
+  }
+
+  static Joints lowers(const ChainKinematics<S, 7>& c) noexcept {
+    Joints l{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      l[i] = c.lower(i);
+    }
+    return l;
+  }
+  static Joints uppers(const ChainKinematics<S, 7>& c) noexcept {
+    Joints u{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      u[i] = c.upper(i);
+    }
+    return u;
+  }
+
+  ChainKinematics<S, 7> chain_;
+  detail::SrsGeometry<S> model_geometry_;
+  detail::SrsCore<S> model_;
+};
+
+}  // namespace teleop::kinematics

@@ -1,0 +1,105 @@
+#pragma once
+// Closed-form IK of an exact S-R-S arm (iiwa-like: axes 1-3 and 5-7 meet in a point) in the
+// arm angle psi, after Shimizu et al. 2008, on the subproblem kernel. The joint-limit-
+// feasible psi intervals are found analytically; psi is the feasible value nearest the
+// previous arm angle, and of the (up to) 8 branches the one nearest q_prev is returned.
+// Derivation and bounds: docs/ik.md.
+
+#include <array>
+
+#include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/detail/ik_input.hpp"
+#include "firmware/kinematics/detail/srs_core.hpp"
+#include "firmware/kinematics/dls_refine.hpp"
+#include "firmware/kinematics/ik_result.hpp"
+#include "firmware/robots/robot_spec.hpp"
+
+namespace teleop::kinematics {
+
+template <class S>
+class SrsArmIk {
+ public:
+  using Joints = std::array<S, 7>;
+
+  /// Converts the spec once (chain data, S-R-S geometry, limit tables).
+  explicit SrsArmIk(const robots::ArmSpec& spec) noexcept
+      : chain_(spec),
+        core_(detail::srs_geometry_from_chain(chain_, false), lowers(chain_), uppers(chain_)) {}
+
+  /// target: grasping-point pose in the chain base (torso link) frame. q_prev: previous
+  /// joints (warm) or a mid-range seed (cold) [rad]. Bounded work; q always inside the soft
+  /// limits. Statuses: kSolved (within tolerance()); kOutOfReach / kOrientationUnreachable
+  /// (the least-violating branch, clamped, then a fixed DLS polish toward the target);
+  /// kInvalidInput (q = q_prev made finite and clamped).
+  IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
+    const Joints q0 = detail::sanitize_seed(chain_, q_prev);
+    if (!detail::valid_target(target)) {
+      return detail::invalid_input_result(q0);
+    }
+    const detail::SrsSetup<S> setup = core_.setup(target, q0);
+    detail::SrsCandidate<S> c = core_.best_at_previous(setup, q0);
+    if (!c.feasible || max_step(c.q, q0) > math::from_double<S>(kFastPathRad)) {
+      const detail::SrsCandidate<S> full = core_.best_in_intervals(setup, q0);
+      if (full.feasible && (!c.feasible || full.cost < c.cost)) {
+        c = full;
+      }
+    }
+    if (c.feasible) {
+      IkResult<S, 7> r;
+      r.q = c.q;
+      pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
+      r.status = classify(r.position_error_m, r.orientation_error_rad, tolerance());
+      if (r.status == IkStatus::kSolved) {
+        return r;
+      }
+    }
+    // No branch reaches the pose inside the limits: start from the least-violating one and
+    // let a fixed number of damped steps find the nearest pose the limits allow.
+    const detail::SrsCandidate<S> lv = core_.least_violating(setup, q0);
+    const DlsConfig<S> cfg{kPolishIterations, math::from_double<S>(0.01), math::from_double<S>(0.2),
+                           math::from_double<S>(0.2)};
+    return dls_refine_adaptive(chain_, target, lv.q, cfg, S(0), tolerance(), tolerance());
+  }
+
+  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+
+  /// Tolerances of kSolved: 1e-7 m / 1e-7 rad in double, 1e-4 in float.
+  static IkTolerance<S> tolerance() noexcept {
+    const double t = math::ScalarTraits<S>::kEpsilon < 1e-10 ? 1e-7 : 1e-4;
+    return {math::from_double<S>(t), math::from_double<S>(t)};
+  }
+
+  /// A candidate at the previous arm angle further than this [rad] in any joint from q_prev
+  /// is not taken without looking at every branch's feasible intervals.
+  static constexpr double kFastPathRad = 0.35;
+  /// Fixed DLS budget for targets no branch reaches.
+  static constexpr int kPolishIterations = 24;
+
+ private:
+  static S max_step(const Joints& a, const Joints& b) noexcept {
+    S m = S(0);
+    for (std::size_t i = 0; i < 7; ++i) {
+      m = math::max(m, math::abs(a[i] - b[i]));
+    }
+    return m;
+  }
+  static Joints lowers(const ChainKinematics<S, 7>& c) noexcept {
+    Joints l{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      l[i] = c.lower(i);
+    }
+    return l;
+  }
+  static Joints uppers(const ChainKinematics<S, 7>& c) noexcept {
+    Joints u{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      u[i] = c.upper(i);
+    }
+    return u;
+  }
+
+  ChainKinematics<S, 7> chain_;
+  detail::SrsCore<S> core_;
+};
+
+}  // namespace teleop::kinematics
