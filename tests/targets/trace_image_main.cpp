@@ -44,6 +44,40 @@ std::uint64_t instructions(std::uint64_t counts, std::uint32_t calibration_count
   return calibration_counts == 0 ? 0 : counts * kCalibrationInstructions / calibration_counts;
 }
 
+/// SysTick counts of one tick: the core's step alone, and the whole tick with the HAL.
+struct TickCost {
+  std::uint32_t step;
+  std::uint32_t tick;
+};
+
+/// One tick, the same calls in the same order as hal::run_ticks (the host's run), timed
+/// apart. Out of line so that tools/stack-usage can take it as the root of "a tick's stack"
+/// (its frame holds the tick's Output).
+/// Everything a tick touches; passed as one pointer so that no argument lives on the
+/// caller's stack (the stack figures are then the tick's alone).
+struct TickContext {
+  targets::TraceCore<S>& core;
+  targets::TraceHal<S>& hal;
+  teleop::hal::OperatorInput<S>& in;
+  teleop::hal::RobotState<S>& state;
+  const bm::SysTickCounter& clock;
+};
+
+[[gnu::noinline]] TickCost run_one_tick(const TickContext& ctx) noexcept {
+  auto& [core, hal, in, state, clock] = ctx;
+  const std::uint32_t t0 = clock.now();
+  hal.read_input(in);
+  hal.read_state(state);
+  const std::uint32_t t1 = clock.now();
+  const auto out = core.step(in, state);
+  const std::uint32_t t2 = clock.now();
+  hal.write_command(out.command);
+  hal.publish_status(out.status);
+  hal.log_record(out.record);
+  const std::uint32_t t3 = clock.now();
+  return {bm::SysTickCounter::elapsed(t1, t2), bm::SysTickCounter::elapsed(t0, t3)};
+}
+
 }  // namespace
 
 int main() {
@@ -60,24 +94,15 @@ int main() {
   bm::spin_instructions(kCalibrationTurns);
   const std::uint32_t calibration = bm::SysTickCounter::elapsed(c0, clock.now());
 
+  const TickContext ctx{core, hal, in, state, clock};
   bm::paint_stack();
   const std::uintptr_t sp_before_tick = bm::stack_pointer();
   CostStats step_cost;
   CostStats tick_cost;
-  // The same calls in the same order as hal::run_ticks (the host's run), timed apart.
   for (std::uint32_t t = 0; t < targets::kTraceTicks; ++t) {
-    const std::uint32_t t0 = clock.now();
-    hal.read_input(in);
-    hal.read_state(state);
-    const std::uint32_t t1 = clock.now();
-    const auto out = core.step(in, state);
-    const std::uint32_t t2 = clock.now();
-    hal.write_command(out.command);
-    hal.publish_status(out.status);
-    hal.log_record(out.record);
-    const std::uint32_t t3 = clock.now();
-    step_cost.add(bm::SysTickCounter::elapsed(t1, t2));
-    tick_cost.add(bm::SysTickCounter::elapsed(t0, t3));
+    const TickCost cost = run_one_tick(ctx);
+    step_cost.add(cost.step);
+    tick_cost.add(cost.tick);
   }
   const std::uintptr_t tick_stack = sp_before_tick - bm::deepest_stack_address();
 
