@@ -1,0 +1,1 @@
+teleop_add_bench(bench_measures SOURCES measures_bench.cpp)
