@@ -10,6 +10,8 @@
 #include <set>
 #include <string_view>
 
+#include "firmware/measures/activity.hpp"
+
 namespace teleop::measures {
 namespace {
 
@@ -227,6 +229,37 @@ TEST(Measures, LongRun_FloatScalar_ExactTimes) {
   EXPECT_DOUBLE_EQ(m.base_arm_s, static_cast<double>((n + 2) / 3) * period);
   EXPECT_NEAR(m.input_speed_mean_mps, 0.2, 1e-6);
   EXPECT_EQ(m.discontinuation_episodes, n / 3);
+}
+
+TEST(Measures, Pipeline_CommandsToActiveFlagsToFigures) {
+  // GIVEN 1 s at 100 Hz: head sweeps 0.5 rad/s for ticks 0-29, the base drives at 0.2 m/s
+  // for ticks 20-49 (10 ticks of head-base), the right arm (engaged) moves 0.3 rad/s for
+  // ticks 40-59 (10 ticks of base-arm), then nothing for ticks 60-99.
+  const auto t = make_activity_thresholds(ActivityParams<double>{}, kPeriodS);
+  MeasuresAccumulator<double> acc(kPeriodS);
+  hal::Command<double> prev;
+  for (int i = 0; i < 100; ++i) {
+    hal::Command<double> cur = prev;
+    if (i < 30) cur.head_pan_tilt_rad[0] += 0.5 * kPeriodS;
+    cur.base.vx_mps = (i >= 20 && i < 50) ? 0.2 : 0.0;
+    if (i >= 40 && i < 60) cur.arm_q_rad[1][2] += 0.3 * kPeriodS;
+    Rec r = rec(0);
+    r.engaged = {false, true};
+    r.active = active_flags(prev, cur, r.engaged, 0.0, t);
+    acc.add(r);
+    prev = cur;
+  }
+  // THEN
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.head_active_s, 0.30);
+  EXPECT_DOUBLE_EQ(m.base_active_s, 0.30);
+  EXPECT_DOUBLE_EQ(m.right_arm_active_s, 0.20);
+  EXPECT_DOUBLE_EQ(m.head_base_s, 0.10);
+  EXPECT_DOUBLE_EQ(m.base_arm_s, 0.10);
+  EXPECT_DOUBLE_EQ(m.head_arm_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.20);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.40);
+  EXPECT_EQ(m.discontinuation_episodes, 1U);
 }
 
 TEST(MeasureTable, NamesUniqueAndEveryEntryHasOneField) {
