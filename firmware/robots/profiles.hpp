@@ -5,15 +5,6 @@
 #include "firmware/control/control_params.hpp"
 #include "firmware/kinematics/dls_arm_ik.hpp"
 #include "firmware/robots/tiago.hpp"
-#if __has_include("firmware/kinematics/tiago_ik.hpp")
-#include "firmware/kinematics/tiago_ik.hpp"
-#endif
-#if __has_include("firmware/robots/g1.hpp")
-#include "firmware/robots/g1.hpp"
-#endif
-#if __has_include("firmware/robots/srs_reference.hpp")
-#include "firmware/robots/srs_reference.hpp"
-#endif
 
 namespace teleop::robots {
 
@@ -30,44 +21,8 @@ inline constexpr control::ControlParams kTiagoParams = [] {
 struct TiagoProfile {
   static constexpr const RobotSpec& kSpec = kTiagoSpec;
   static constexpr control::ControlParams kParams = kTiagoParams;
-#if __has_include("firmware/kinematics/tiago_ik.hpp")
-  template <class S>
-  using ArmIk = kinematics::TiagoArmIk<S>;
-#else
   template <class S>
   using ArmIk = kinematics::DlsArmIk<S>;
-#endif
 };
-
-#if __has_include("firmware/robots/g1.hpp")
-/// Unitree G1 upper body: no lift (the torso rule never fires), walking base as a planar
-/// velocity. delta_torso stays at the paper's value; it has no coordinate to act on.
-struct G1Profile {
-  static constexpr const RobotSpec& kSpec = kG1Spec;
-  static constexpr control::ControlParams kParams{};
-#if __has_include("firmware/kinematics/g1_ik.hpp")
-  template <class S>
-  using ArmIk = kinematics::G1ArmIk<S>;
-#else
-  template <class S>
-  using ArmIk = kinematics::DlsArmIk<S>;
-#endif
-};
-#endif
-
-#if __has_include("firmware/robots/srs_reference.hpp")
-/// The exact S-R-S reference arm pair on the TIAGo-like body: the paper's defaults.
-struct SrsProfile {
-  static constexpr const RobotSpec& kSpec = kSrsSpec;
-  static constexpr control::ControlParams kParams{};
-#if __has_include("firmware/kinematics/srs_ik.hpp")
-  template <class S>
-  using ArmIk = kinematics::SrsArmIk<S>;
-#else
-  template <class S>
-  using ArmIk = kinematics::DlsArmIk<S>;
-#endif
-};
-#endif
 
 }  // namespace teleop::robots

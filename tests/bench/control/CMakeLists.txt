@@ -1,0 +1,1 @@
+teleop_add_bench(bench_control SOURCES control_bench.cpp)

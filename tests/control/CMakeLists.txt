@@ -1,0 +1,17 @@
+teleop_add_test(test_control EMBEDDED SOURCES
+  input_mapping_test.cpp
+  head_test.cpp
+  arm_test.cpp
+  torso_base_test.cpp
+  safety_test.cpp
+  golden_test.cpp
+  property_test.cpp)
+target_compile_definitions(test_control PRIVATE
+  TELEOP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+
+# Replaces the global allocation functions: its own executable, so nothing else is affected.
+teleop_add_test(test_control_noheap EMBEDDED SOURCES no_heap_test.cpp)
+
+# The golden trace's generator: run only by tools/regen-golden.
+add_executable(control_golden_gen golden_gen.cpp)
+target_link_libraries(control_golden_gen PRIVATE teleop_firmware teleop_hal)
