@@ -92,7 +92,7 @@ constexpr SinCosQ31 sincos_phase(std::uint64_t phase) noexcept {
   }
 }
 
-/// The turn fraction of raw / 2^F radians, in 2^-64 turns (modular arithmetic, exact wrap).
+/// The turn fraction of raw / 2^F radians (raw >= 0), in 2^-64 turns (modular arithmetic).
 template <int F>
 constexpr std::uint64_t phase_of(std::int64_t raw) noexcept {
   constexpr std::uint64_t kScale = round_shift(kTurnsPerRadQ64, F);
@@ -194,16 +194,20 @@ constexpr Fixed<F, B, I> sqrt(Fixed<F, B, I> x) noexcept {
 template <int F, class B, class I>
 constexpr Fixed<F, B, I> sin(Fixed<F, B, I> x) noexcept {
   fixed_detail::check_format<F, B>();
-  return fixed_detail::from_q31<Fixed<F, B, I>>(
-      fixed_detail::sincos_phase(fixed_detail::phase_of<F>(x.raw())).s);
+  // Reduce |x| and restore the sign, so sin is odd bit for bit.
+  const std::int64_t r = x.raw();
+  const std::int64_t s = fixed_detail::sincos_phase(fixed_detail::phase_of<F>(r < 0 ? -r : r)).s;
+  return fixed_detail::from_q31<Fixed<F, B, I>>(r < 0 ? -s : s);
 }
 
 /// cosine of x [rad], any x in the range.
 template <int F, class B, class I>
 constexpr Fixed<F, B, I> cos(Fixed<F, B, I> x) noexcept {
   fixed_detail::check_format<F, B>();
+  // Reduce |x|, so cos is even bit for bit.
+  const std::int64_t r = x.raw();
   return fixed_detail::from_q31<Fixed<F, B, I>>(
-      fixed_detail::sincos_phase(fixed_detail::phase_of<F>(x.raw())).c);
+      fixed_detail::sincos_phase(fixed_detail::phase_of<F>(r < 0 ? -r : r)).c);
 }
 
 /// atan2(y, x) [rad] in [-pi, pi]; atan2(0, 0) = 0 and atan2(0, x < 0) = pi, as std::atan2
