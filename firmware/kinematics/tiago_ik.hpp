@@ -31,12 +31,12 @@ namespace teleop::kinematics {
 /// is (2 scan_intervals + 1) x 8 branches + golden_candidates x golden_steps branches +
 /// dls_iterations DLS steps.
 struct TiagoIkConfig {
-  int scan_intervals = 64;           ///< q1's soft range is sampled in this many steps (2^k)
+  int scan_intervals = 128;          ///< q1's soft range is sampled in this many steps (2^k)
   int local_steps = 8;               ///< warm: q1 steps tried each side of q_prev[0]
   double local_step_rad = 0.015;     ///< warm: their size [rad]
   int bisection_steps = 10;          ///< moving a found q1 back toward q_prev[0]
   int golden_steps = 18;             ///< per refined (branch, sample) pair
-  int golden_candidates = 4;         ///< how many pairs are refined when no sample is feasible
+  int golden_candidates = 16;        ///< how many pairs are refined when no sample is feasible
   int dls_iterations = 30;           ///< nearest-pose refinement when nothing is feasible
   double warm_jump_rad = 0.35;       ///< the warm answer is taken if no joint moves more [rad]
   double inset_rad = 1e-3;           ///< margin kept from the limit a search stops at [rad]
@@ -64,6 +64,7 @@ class TiagoArmIk {
         geo_(tiago_ik_detail::make_geometry(chain_)),
         config_(config),
         tol_(tolerance) {
+    config_.scan_intervals = config_.scan_intervals > kMaxGrid ? kMaxGrid : config_.scan_intervals;
     range_ = geo_.hi[0] - geo_.lo[0];
     step_ = range_ / math::from_double<S>(config_.scan_intervals);
     inset_ = math::from_double<S>(config_.inset_rad);
@@ -113,17 +114,22 @@ class TiagoArmIk {
     }
 
     // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
-    //    first): the nearest feasible branch of the first sample that has one.
-    Ranked ranked{};
+    //    first): the nearest feasible branch of the first sample that has one. Every
+    //    branch's score at every grid sample is kept for stage 4.
     Candidate best_any = warm;
     std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    std::array<std::array<S, tiago_ik_detail::kBranches>, kMaxGrid + 1> scores{};
     const int n = config_.scan_intervals;
     for (int k = -1; k <= n; ++k) {
-      const S q1 = k < 0 ? seed[0] : geo_.lo[0] + range_ * math::from_double<S>(bit_reversed(k, n));
+      const int grid = k < 0 ? -1 : static_cast<int>(bit_reversed(k, n) * n + 0.5);
+      const S q1 = k < 0 ? seed[0] : grid_q1(grid);
       tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
       const Candidate* found = nullptr;
       S best_d = S(0);
       for (const Candidate& c : all) {
+        if (grid >= 0) {
+          scores[static_cast<std::size_t>(grid)][c.branch] = c.score();
+        }
         if (c.score() > best_any.score()) {
           best_any = c;
         }
@@ -133,8 +139,6 @@ class TiagoArmIk {
             found = &c;
             best_d = d;
           }
-        } else {
-          ranked.offer(c);
         }
       }
       if (found != nullptr) {
@@ -142,12 +146,25 @@ class TiagoArmIk {
       }
     }
 
-    // 4. Windows narrower than the step: maximise the score of each branch's best sample.
+    // 4. Windows narrower than the grid step: each branch's local maxima of the score along
+    //    the grid, best first, are refined by golden-section search on their two intervals.
+    Ranked ranked{};
+    for (int k = 0; k <= n; ++k) {
+      const auto uk = static_cast<std::size_t>(k);
+      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
+        const S sc = scores[uk][b];
+        const bool left_ok = k == 0 || !(scores[uk - 1][b] > sc);
+        const bool right_ok = k == n || !(scores[uk + 1][b] > sc);
+        if (left_ok && right_ok) {
+          ranked.offer(sc, grid_q1(k), b);
+        }
+      }
+    }
     const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
                                    ? ranked.count
                                    : static_cast<std::size_t>(config_.golden_candidates);
     for (std::size_t i = 0; i < refine; ++i) {
-      const Candidate c = golden_max(t, ranked.items[i], seed);
+      const Candidate c = golden_max(t, ranked.q1[i], ranked.branch[i], seed);
       if (c.feasible()) {
         return finish(c.q, goal);
       }
@@ -184,42 +201,45 @@ class TiagoArmIk {
  private:
   using Candidate = tiago_ik_detail::Candidate<S>;
 
-  /// The best few infeasible (branch, q1) pairs by score, for the golden-section stage.
+  static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the score table holds
+
+  /// The best few (score, q1, branch) local maxima, sorted by score, for stage 4.
   struct Ranked {
-    static constexpr std::size_t kCapacity = 8;
-    std::array<Candidate, kCapacity> items{};
+    static constexpr std::size_t kCapacity = 16;
+    std::array<S, kCapacity> score{};
+    std::array<S, kCapacity> q1{};
+    std::array<std::uint8_t, kCapacity> branch{};
     std::size_t count = 0;
-    std::size_t limit = kCapacity;
-    void offer(const Candidate& c) noexcept {
-      // One entry per branch: a branch's best sample brackets its best window.
-      for (std::size_t i = 0; i < count; ++i) {
-        if (items[i].branch == c.branch) {
-          if (c.score() > items[i].score()) {
-            items[i] = c;
-            sort();
-          }
+    void offer(S sc, S at, std::uint8_t b) noexcept {
+      std::size_t i = count;
+      if (count == kCapacity) {
+        i = kCapacity - 1;
+        if (!(sc > score[i])) {
           return;
         }
-      }
-      if (count < kCapacity) {
-        items[count++] = c;
-      } else if (c.score() > items[count - 1].score()) {
-        items[count - 1] = c;
       } else {
-        return;
+        ++count;
       }
-      sort();
-    }
-    void sort() noexcept {
-      for (std::size_t i = 1; i < count; ++i) {
-        for (std::size_t j = i; j > 0 && items[j].score() > items[j - 1].score(); --j) {
-          const Candidate tmp = items[j];
-          items[j] = items[j - 1];
-          items[j - 1] = tmp;
-        }
+      score[i] = sc;
+      q1[i] = at;
+      branch[i] = b;
+      for (; i > 0 && score[i] > score[i - 1]; --i) {
+        const S ts = score[i];
+        score[i] = score[i - 1];
+        score[i - 1] = ts;
+        const S tq = q1[i];
+        q1[i] = q1[i - 1];
+        q1[i - 1] = tq;
+        const std::uint8_t tb = branch[i];
+        branch[i] = branch[i - 1];
+        branch[i - 1] = tb;
       }
     }
   };
+
+  S grid_q1(int k) const noexcept {
+    return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * math::from_double<S>(k);
+  }
 
   Joints sanitized(const Joints& q) const noexcept {
     Joints out{};
@@ -312,16 +332,16 @@ class TiagoArmIk {
 
   /// Golden-section maximisation of one branch's score over the sample's neighbourhood;
   /// stops at the first feasible point.
-  Candidate golden_max(const tiago_ik_detail::WristTarget<S>& t, const Candidate& start,
+  Candidate golden_max(const tiago_ik_detail::WristTarget<S>& t, S around, std::uint8_t branch,
                        const Joints& seed) const noexcept {
     const S ratio = math::from_double<S>(0.61803398874989485);
-    S a = math::max(geo_.lo[0], start.q[0] - step_);
-    S b = math::min(geo_.hi[0], start.q[0] + step_);
+    S a = math::max(geo_.lo[0], around - step_);
+    S b = math::min(geo_.hi[0], around + step_);
     S x1 = b - ratio * (b - a);
     S x2 = a + ratio * (b - a);
-    Candidate c1 = tiago_ik_detail::solve_branch(geo_, t, x1, start.branch, seed);
-    Candidate c2 = tiago_ik_detail::solve_branch(geo_, t, x2, start.branch, seed);
-    Candidate best = start;
+    Candidate c1 = tiago_ik_detail::solve_branch(geo_, t, x1, branch, seed);
+    Candidate c2 = tiago_ik_detail::solve_branch(geo_, t, x2, branch, seed);
+    Candidate best = c1.score() > c2.score() ? c1 : c2;
     for (int i = 0; i < config_.golden_steps; ++i) {
       for (const Candidate* c : {&c1, &c2}) {
         if (c->score() > best.score()) {
@@ -336,13 +356,13 @@ class TiagoArmIk {
         x2 = x1;
         c2 = c1;
         x1 = b - ratio * (b - a);
-        c1 = tiago_ik_detail::solve_branch(geo_, t, x1, start.branch, seed);
+        c1 = tiago_ik_detail::solve_branch(geo_, t, x1, branch, seed);
       } else {
         a = x1;
         x1 = x2;
         c1 = c2;
         x2 = a + ratio * (b - a);
-        c2 = tiago_ik_detail::solve_branch(geo_, t, x2, start.branch, seed);
+        c2 = tiago_ik_detail::solve_branch(geo_, t, x2, branch, seed);
       }
     }
     return best;

@@ -90,10 +90,11 @@ inline constexpr RobotSpec kTiagoSpec{
     {tiago_detail::make_arm(
          {{0.02556, 0.19, -0.171}, {tiago_detail::kPi, 0, tiago_detail::kHalfPi}}, -1.0),
      tiago_detail::make_arm({{0.02556, -0.19, -0.171}, {0, 0, -tiago_detail::kHalfPi}}, 1.0)},
-    // Home: elbows bent, grippers forward in front of the torso, every joint >= 0.25 rad
-    // from its soft limits (docs/robots.md). Identical joint values on both arms give
-    // mirror-image poses, as the two arms are mirror images at equal joint values.
-    {{{0.25, 0.35, 1.50, 1.65, 0.0, 0.0, 0.0}, {0.25, 0.35, 1.50, 1.65, 0.0, 0.0, 0.0}}},
+    // Home (the teleoperation start pose): elbow bent, grasping point 0.5 m ahead of and
+    // 0.1 m below torso_lift_link, gripper pointing forward and 34 deg down; every joint
+    // >= 0.25 rad inside its soft limits and q6 = -1 rad, well off the wrist singularity
+    // (docs/robots.md). Equal joint values on both arms give mirror-image poses.
+    {{{0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}, {0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}}},
     {{{0.182, 0, 0}, {0, 0, 0}},
      {{0.005, 0, 0.098}, {tiago_detail::kHalfPi, 0, 0}},
      tiago_detail::deg(-75.0) + 0.07,

@@ -173,6 +173,9 @@ TEST(TiagoIk, WarmSolve_ReturnsThePreviousJoints_WhenTargetIsTheirPose) {
 
 /// Walks a target path with warm starts; checks every step is solved and continuous.
 /// max_ratio bounds |dq|_inf against the target step (|dp| + 0.2 m * |dR| as a length).
+/// A branch flip moves joints by ~1-3 rad in one step; 60 rad/m over 1 mm steps (0.06 rad)
+/// catches every flip. The paths stay inside the in-limit workspace around home: near its
+/// edge a limit-bound joint can force fast motion (docs/ik_tiago.md, known limitations).
 void walk(const TiagoArmIk<double>& ik, const std::array<double, 7>& q0,
           const std::function<math::Pose<double>(double)>& path, int steps, double max_ratio,
           double& worst_ratio) {
@@ -191,7 +194,11 @@ void walk(const TiagoArmIk<double>& ik, const std::array<double, 7>& q0,
     const double dx = (target.translation - prev.translation).norm() +
                       0.2 * math::rotation_angle_between(prev.rotation, target.rotation);
     worst_ratio = std::max(worst_ratio, dq / dx);
-    ASSERT_LT(dq / dx, max_ratio) << "step " << i << " dq " << dq << " dx " << dx;
+    ASSERT_LT(dq / dx, max_ratio) << "step " << i << " dq " << dq << " dx " << dx << " q " << q[0]
+                                  << " " << q[1] << " " << q[2] << " " << q[3] << " " << q[4] << " "
+                                  << q[5] << " " << q[6] << " -> " << r.q[0] << " " << r.q[1] << " "
+                                  << r.q[2] << " " << r.q[3] << " " << r.q[4] << " " << r.q[5]
+                                  << " " << r.q[6];
     q = r.q;
     prev = target;
   }
@@ -206,15 +213,16 @@ TEST(TiagoIk, Continuity_JointStepsBounded_AlongLinesFromHome) {
                                             Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1)};
   for (const auto& d : dirs) {
     double worst = 0.0;
-    // 0.25 m in 1 mm steps: a fast hand at 500 Hz moves about this much per tick.
+    // 0.1 m in 1 mm steps (a fast hand at 500 Hz moves about 1 mm per tick), all inside
+    // the in-limit workspace around home.
     walk(
         ik, home_q,
         [&](double s) {
           math::Pose<double> p = home;
-          p.translation += d * (0.25 * s);
+          p.translation += d * (0.1 * s);
           return p;
         },
-        250, 60.0, worst);
+        100, 60.0, worst);
     std::printf("[ line %+.0f %+.0f %+.0f ] worst |dq|/|dx| = %.2f rad/m\n", d.x(), d.y(), d.z(),
                 worst);
   }
@@ -230,8 +238,8 @@ TEST(TiagoIk, Continuity_JointStepsBounded_AlongCirclesWithRotation) {
       [&](double s) {
         const double a = 2.0 * 3.14159265358979323846 * s;
         math::Pose<double> p = home;
-        p.translation += Eigen::Vector3d(0, 0.12 * std::sin(a), 0.12 * (std::cos(a) - 1.0));
-        p.rotation = home.rotation * math::rot_x(0.6 * std::sin(a));
+        p.translation += Eigen::Vector3d(0, 0.05 * std::sin(a), 0.05 * (std::cos(a) - 1.0));
+        p.rotation = home.rotation * math::rot_x(0.3 * std::sin(a));
         return p;
       },
       1000, 60.0, worst);
@@ -267,15 +275,15 @@ TEST(TiagoIk, Continuity_StaysSolved_WhileStretchingToFullReach) {
   const auto home_q = kTiagoSpec.home_q_rad[kRight];
   std::array<double, 7> far = home_q;
   far[3] = 0.0;  // elbow straight: the elbow singularity
-  const math::Pose<double> a = ik.chain().fk(home_q);
-  const math::Pose<double> b = ik.chain().fk(far);
   double worst = 0.0;
   walk(
       ik, home_q,
       [&](double s) {
-        math::Pose<double> p = a;
-        p.translation = a.translation + s * (b.translation - a.translation);
-        return p;
+        std::array<double, 7> q{};
+        for (std::size_t i = 0; i < 7; ++i) {
+          q[i] = home_q[i] + s * (far[i] - home_q[i]);
+        }
+        return ik.chain().fk(q);
       },
       300, 1e9, worst);
 }
@@ -288,9 +296,10 @@ TEST(TiagoIk, OutOfReach_ReturnsNearestReachablePose) {
   const auto r = ik.solve(target, home_q);
   EXPECT_EQ(r.status, IkStatus::kOutOfReach);
   EXPECT_TRUE(ik.chain().within_limits(r.q));
-  // Nearest: the arm is stretched toward the target (1.6 m minus the ~1 m reach).
+  // Nearest: the arm is stretched toward the target, about 1.6 m minus its ~0.95 m reach
+  // from torso_lift_link (q1 swings the shoulder point 0.125 m forward).
   EXPECT_LT(r.position_error_m, 0.75);
-  EXPECT_GT(r.position_error_m, 0.4);
+  EXPECT_GT(r.position_error_m, 0.5);
   const auto p = ik.chain().fk(r.q).translation;
   EXPECT_GT(p.x(), 0.7);
 }
