@@ -1,0 +1,34 @@
+# host_sim: the host implementation of the HAL (Box2D world, kinematic arms, LiDAR, objects,
+# scenes, scripted operators, rendering) as one static library used by the executable, the
+# tests and the benchmark.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_library(BOX2D_LIBRARY box2d REQUIRED)
+find_path(BOX2D_INCLUDE_DIR box2d/box2d.h REQUIRED)
+
+add_library(teleop_host_sim STATIC
+  physics_world.cpp
+  lidar.cpp
+  robot_plant.cpp
+  objects.cpp
+  core_controller.cpp
+  scripted_operator.cpp
+  csv_operator.cpp
+  scene_registry.cpp
+  scenes_curriculum.cpp
+  scenes_tasks.cpp
+  simulation.cpp
+  tick_log.cpp
+  run_report.cpp
+  render_topdown.cpp
+  render_gui.cpp
+  cli.cpp
+  app.cpp
+)
+# Box2D and cairo are system headers: their warnings are not ours.
+target_include_directories(teleop_host_sim SYSTEM PUBLIC ${BOX2D_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS})
+target_link_libraries(teleop_host_sim PUBLIC teleop_firmware teleop_hal ${BOX2D_LIBRARY}
+                      ${CAIRO_LINK_LIBRARIES})
+
+add_executable(host_sim main.cpp)
+target_link_libraries(host_sim PRIVATE teleop_host_sim)

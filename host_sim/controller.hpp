@@ -1,0 +1,44 @@
+#pragma once
+// The control core as the simulator sees it: one step(input, state) per tick that returns
+// the command, the GUI status frame and the tick record. Type-erased so that the profile
+// (TIAGo or G1) is a run-time choice of the executable while the core stays a compile-time
+// template; the implementation is control::Core<double, Profile>, nothing else.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware/robots/robot_spec.hpp"
+#include "hal/command.hpp"
+#include "hal/operator_input.hpp"
+#include "hal/robot_state.hpp"
+#include "hal/status.hpp"
+#include "hal/tick_record.hpp"
+
+namespace teleop::host_sim {
+
+struct ControlOutput {
+  hal::Command<double> command;
+  hal::Status<double> status;
+  hal::TickRecord<double> record;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual ControlOutput step(const hal::OperatorInput<double>& in,
+                             const hal::RobotState<double>& state) = 0;
+  /// The core's fixed tick period [s].
+  virtual double period_s() const = 0;
+  /// The robot this core was built for.
+  virtual const robots::RobotSpec& spec() const = 0;
+};
+
+/// Profiles the executable offers ("tiago", and "g1" when its spec is in the tree).
+std::vector<std::string> profile_names();
+
+/// control::Core<double, Profile> for `profile`, with the task's time limit [s] (0 = none)
+/// shown as the status countdown. Returns nullptr for an unknown profile name.
+std::unique_ptr<Controller> make_core_controller(const std::string& profile, double time_limit_s);
+
+}  // namespace teleop::host_sim

@@ -1,0 +1,101 @@
+#include "host_sim/run_report.hpp"
+
+#include <cstdio>
+
+#include "firmware/measures/measure_table.hpp"
+
+namespace teleop::host_sim {
+
+namespace {
+std::string num(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6f", v);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      q.push_back('\\');
+    }
+    q.push_back(c);
+  }
+  return q + "\"";
+}
+}  // namespace
+
+std::string measures_json(const Simulation& sim, const RunInfo& info) {
+  const measures::Measures m = sim.measures();
+  const TaskErrors e = sim.errors();
+  std::string j = "{\n";
+  j += "  \"scene\": " + quoted(info.scene) + ",\n";
+  j += "  \"operator\": " + quoted(info.op) + ",\n";
+  j += "  \"profile\": " + quoted(info.profile) + ",\n";
+  j += "  \"seed\": " + std::to_string(info.seed) + ",\n";
+  j += std::string("  \"success\": ") + (sim.success() ? "true" : "false") + ",\n";
+  j += "  \"task_time_s\": " + num(sim.task_time_s()) + ",\n";
+  j += "  \"time_limit_s\": " + num(sim.scene().time_limit_s) + ",\n";
+  j += "  \"simulated_s\": " + num(sim.t_s()) + ",\n";
+  j += "  \"errors\": {\n";
+  j += "    \"total\": " + std::to_string(e.total()) + ",\n";
+  j += "    \"collisions\": " + std::to_string(e.collisions) + ",\n";
+  j += "    \"knocked_over\": " + std::to_string(e.knocked_over) + ",\n";
+  j += "    \"spills\": " + std::to_string(e.spills) + ",\n";
+  j += "    \"failed_grasps\": " + std::to_string(e.failed_grasps) + ",\n";
+  j += "    \"failed_releases\": " + std::to_string(e.failed_releases) + "\n";
+  j += "  },\n";
+  j += "  \"measures\": {\n";
+  for (std::size_t i = 0; i < measures::kMeasureFields.size(); ++i) {
+    const measures::MeasureField& f = measures::kMeasureFields[i];
+    const double v = measures::measure_value(m, f);
+    j += "    " + quoted(std::string(f.name)) + ": ";
+    j += f.kind == measures::MeasureKind::kCount ? std::to_string(static_cast<long long>(v))
+                                                 : num(v);
+    j += i + 1 < measures::kMeasureFields.size() ? ",\n" : "\n";
+  }
+  j += "  },\n";
+  j += "  \"units\": {\n";
+  for (std::size_t i = 0; i < measures::kMeasureFields.size(); ++i) {
+    const measures::MeasureField& f = measures::kMeasureFields[i];
+    j += "    " + quoted(std::string(f.name)) + ": " + quoted(std::string(f.unit));
+    j += i + 1 < measures::kMeasureFields.size() ? ",\n" : "\n";
+  }
+  j += "  }\n}\n";
+  return j;
+}
+
+std::string summary_text(const Simulation& sim, const RunInfo& info) {
+  const measures::Measures m = sim.measures();
+  const TaskErrors e = sim.errors();
+  char buf[1024];
+  const double run = m.run_s > 0.0 ? m.run_s : 1.0;
+  std::snprintf(
+      buf, sizeof buf,
+      "scene %s, operator %s, profile %s, seed %u\n"
+      "  success        %s\n"
+      "  task time      %.1f s%s\n"
+      "  errors         %d (collisions %d, knocked over %d, spills %d, failed grasps "
+      "%d, failed releases %d)\n"
+      "  active         head %.1f s, torso %.1f s, left arm %.1f s, right arm %.1f s, "
+      "base %.1f s\n"
+      "  coordinated    %.1f s (%.0f%%): head-arm %.1f, head-base %.1f, torso-arm "
+      "%.1f, base-arm %.1f s\n"
+      "  discontinued   %.1f s (%.0f%%)\n"
+      "  input speed    mean %.3f m/s, max %.3f m/s\n"
+      "  near obstacle  %.1f s; arm length limit %.1f s; head pan limit %.1f s\n",
+      info.scene.c_str(), info.op.c_str(), info.profile.c_str(), info.seed,
+      sim.success() ? "yes" : "no", sim.task_time_s(),
+      sim.scene().time_limit_s > 0.0
+          ? (sim.task_time_s() <= sim.scene().time_limit_s ? " (within the limit)"
+                                                           : " (over the limit)")
+          : "",
+      e.total(), e.collisions, e.knocked_over, e.spills, e.failed_grasps, e.failed_releases,
+      m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s, m.base_active_s,
+      m.coordinated_s, 100.0 * m.coordinated_s / run, m.head_arm_s, m.head_base_s, m.torso_arm_s,
+      m.base_arm_s, m.discontinuation_s, 100.0 * m.discontinuation_s / run, m.input_speed_mean_mps,
+      m.input_speed_max_mps, m.near_obstacle_s, m.arm_length_limit_s, m.head_pan_limit_s);
+  return buf;
+}
+
+}  // namespace teleop::host_sim

@@ -1,0 +1,25 @@
+#pragma once
+// What a finished run reports: measures.json (the paper's measures by name, from the
+// measures table, plus task time, errors and success) and the summary printed at the end.
+
+#include <string>
+
+#include "host_sim/simulation.hpp"
+
+namespace teleop::host_sim {
+
+/// Identifies a run in its report.
+struct RunInfo {
+  std::string scene;
+  std::string op;
+  std::string profile;
+  std::uint32_t seed = 1;
+};
+
+/// measures.json as a string (stable key order, fixed precision).
+std::string measures_json(const Simulation& sim, const RunInfo& info);
+
+/// The human summary: success, task time, errors, the main measures.
+std::string summary_text(const Simulation& sim, const RunInfo& info);
+
+}  // namespace teleop::host_sim

@@ -1,0 +1,102 @@
+#pragma once
+// Small helpers the scene files share: furniture and objects by their numbers, and the
+// pick / place sub-plans every manipulation scene is made of.
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "host_sim/scene.hpp"
+
+namespace teleop::host_sim::build {
+
+inline Furniture table(std::string name, double cx, double cy, double hx, double hy,
+                       double height_m) {
+  return Furniture{std::move(name), {{cx, cy}, {hx, hy}}, height_m, {height_m}};
+}
+
+inline Furniture shelf(std::string name, double cx, double cy, double hx, double hy,
+                       std::vector<double> levels_m, double top_m) {
+  return Furniture{std::move(name), {{cx, cy}, {hx, hy}}, top_m, std::move(levels_m)};
+}
+
+/// A cylinder standing on a surface at height `surface_m`.
+inline ObjectSpec item(std::string name, double x, double y, double surface_m, double radius_m,
+                       double half_height_m, ObjectKind kind = ObjectKind::kItem) {
+  ObjectSpec o;
+  o.name = std::move(name);
+  o.kind = kind;
+  o.x_m = x;
+  o.y_m = y;
+  o.z_m = surface_m + half_height_m;
+  o.radius_m = radius_m;
+  o.half_height_m = half_height_m;
+  return o;
+}
+
+/// A point fixed the first time it is asked for: "lift from where it is now".
+inline TargetFn from_object_once(std::string name, Vec3 offset) {
+  auto fixed = std::make_shared<std::optional<Vec3>>();
+  TargetFn live = object_point(std::move(name), offset);
+  return [fixed, live](const Observation& obs) {
+    if (!fixed->has_value()) {
+      *fixed = live(obs);
+    }
+    return fixed->value();
+  };
+}
+
+/// Where gripper `side` must be so that the object it holds has its centre at `centre`.
+inline TargetFn carry_to(std::size_t side, std::string name, Vec3 centre) {
+  return [side, name = std::move(name), centre](const Observation& obs) {
+    const ObjectState* o = obs.objects->find(name);
+    const Vec3 g = obs.plant->gripper_pose(side).translation;
+    return o == nullptr ? centre : Vec3(centre + (g - o->position));
+  };
+}
+
+/// The phases of picking `name` with `side`: look, hover above, descend, close, lift.
+inline void pick(Plan& plan, std::size_t side, const std::string& name, double lift_m = 0.12) {
+  Phase approach;
+  approach.push_back(look_at(object_point(name)));
+  approach.push_back(reach(side, object_point(name, Vec3(0, 0, 0.12))));
+  plan.push_back(std::move(approach));
+  Phase descend;
+  descend.push_back(reach(side, object_point(name), true));
+  plan.push_back(std::move(descend));
+  Phase close;
+  close.push_back(grip(side, true));
+  plan.push_back(std::move(close));
+  Phase up;
+  up.push_back(reach(side, from_object_once(name, Vec3(0, 0, lift_m))));
+  plan.push_back(std::move(up));
+}
+
+/// The phases of placing what `side` holds with its centre at `centre`: carry above, lower,
+/// open, move away upward.
+inline void place(Plan& plan, std::size_t side, const std::string& name, Vec3 centre,
+                  double above_m = 0.10) {
+  Phase carry;
+  carry.push_back(look_at(point(centre)));
+  carry.push_back(reach(side, carry_to(side, name, centre + Vec3(0, 0, above_m))));
+  plan.push_back(std::move(carry));
+  Phase lower;
+  lower.push_back(reach(side, carry_to(side, name, centre), true));
+  plan.push_back(std::move(lower));
+  Phase open;
+  open.push_back(grip(side, false));
+  plan.push_back(std::move(open));
+  Phase away;
+  away.push_back(reach(side, from_object_once(name, Vec3(0, 0, 0.12)), true));
+  plan.push_back(std::move(away));
+}
+
+/// One phase from a list of actions (move-only, so no initializer_list).
+template <class... A>
+Phase phase(A&&... actions) {
+  Phase p;
+  (p.push_back(std::forward<A>(actions)), ...);
+  return p;
+}
+
+}  // namespace teleop::host_sim::build
