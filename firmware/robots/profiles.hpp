@@ -1,9 +1,15 @@
 #pragma once
 // Robot profiles: a spec (geometry and limits), the loop's parameters and the arm IK type,
 // bound together at compile time. Core<S, Profile> reads exactly these three members.
+// kinematics::DlsArmIk (same API, numerical) stays available for a new robot until its
+// analytic solver exists.
 
 #include "firmware/control/control_params.hpp"
-#include "firmware/kinematics/dls_arm_ik.hpp"
+#include "firmware/kinematics/g1_ik.hpp"
+#include "firmware/kinematics/srs_ik.hpp"
+#include "firmware/kinematics/tiago_ik.hpp"
+#include "firmware/robots/g1.hpp"
+#include "firmware/robots/srs_reference.hpp"
 #include "firmware/robots/tiago.hpp"
 
 namespace teleop::robots {
@@ -17,12 +23,30 @@ inline constexpr control::ControlParams kTiagoParams = [] {
   return p;
 }();
 
-/// TIAGo OMNI++ / TIAGo++: two 7-DoF arms, lift torso, omni base.
+/// TIAGo OMNI++ / TIAGo++: two 7-DoF arms, lift torso, omni base; analytic IK.
 struct TiagoProfile {
   static constexpr const RobotSpec& kSpec = kTiagoSpec;
   static constexpr control::ControlParams kParams = kTiagoParams;
   template <class S>
-  using ArmIk = kinematics::DlsArmIk<S>;
+  using ArmIk = kinematics::TiagoArmIk<S>;
+};
+
+/// Unitree G1 upper body: no lift (the torso term of the damping rule never fires; the arm
+/// term does), walking base as a planar velocity; S-R-S seed + DLS refinement.
+struct G1Profile {
+  static constexpr const RobotSpec& kSpec = kG1Spec;
+  static constexpr control::ControlParams kParams{};
+  template <class S>
+  using ArmIk = kinematics::G1ArmIk<S>;
+};
+
+/// The exact S-R-S reference arms on a lift torso. Its lift travels 0..0.35 m like TIAGo's,
+/// so it takes the same lift-joint threshold (0.12 m) for the torso damping term.
+struct SrsProfile {
+  static constexpr const RobotSpec& kSpec = kSrsSpec;
+  static constexpr control::ControlParams kParams = kTiagoParams;
+  template <class S>
+  using ArmIk = kinematics::SrsArmIk<S>;
 };
 
 }  // namespace teleop::robots

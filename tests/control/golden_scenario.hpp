@@ -66,8 +66,8 @@ struct Script {
     auto& l = in.hands[0];
     l.grip = within(1.0, 1.02) ? 1.0 : 0.0;
     double lz = 0.0;
-    if (t >= 3.5) lz = -0.12 * std::min(1.0, (t - 3.5) / 1.0);
-    if (t >= 5.0) lz = -0.12 * std::max(0.0, 1.0 - (t - 5.0) / 1.0);
+    if (t >= 3.5) lz = -0.3 * std::min(1.0, (t - 3.5) / 1.0);
+    if (t >= 5.0) lz = -0.3 * std::max(0.0, 1.0 - (t - 5.0) / 1.0);
     l.pose.pose.position_m[2] += lz;
     l.menu = within(9.0, 9.02);
     l.trigger = within(4.0, 4.5) ? 1.0 : 0.0;

@@ -64,13 +64,9 @@ void BM_Tick(benchmark::State& bs) {
 
 BENCHMARK(BM_Tick<double, robots::TiagoProfile>)->Name("BM_Tick/tiago/double");
 BENCHMARK(BM_Tick<float, robots::TiagoProfile>)->Name("BM_Tick/tiago/float");
-#if 0  // G1Profile: when firmware/robots/g1.hpp is committed
 BENCHMARK(BM_Tick<double, robots::G1Profile>)->Name("BM_Tick/g1/double");
 BENCHMARK(BM_Tick<float, robots::G1Profile>)->Name("BM_Tick/g1/float");
-#endif
-#if 0  // SrsProfile: when firmware/robots/srs_reference.hpp is committed
 BENCHMARK(BM_Tick<double, robots::SrsProfile>)->Name("BM_Tick/srs/double");
 BENCHMARK(BM_Tick<float, robots::SrsProfile>)->Name("BM_Tick/srs/float");
-#endif
 
 }  // namespace
