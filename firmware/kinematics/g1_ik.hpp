@@ -65,7 +65,7 @@ class G1ArmIk {
       return best;
     }
     const detail::SrsSetup<S> setup = model_.setup(target, q0);
-    detail::SrsCandidate<S> c = model_.best_at_previous(setup, q0);
+    detail::SrsCandidate<S> c = model_.previous_branch_at_previous_psi(setup, q0);
     if (!c.feasible) {
       c = model_.best_in_intervals(setup, q0);
     }

@@ -37,7 +37,7 @@ class SrsArmIk {
       return detail::invalid_input_result(q0);
     }
     const detail::SrsSetup<S> setup = core_.setup(target, q0);
-    detail::SrsCandidate<S> c = core_.best_at_previous(setup, q0);
+    detail::SrsCandidate<S> c = core_.previous_branch_at_previous_psi(setup, q0);
     if (!c.feasible || max_step(c.q, q0) > math::from_double<S>(kFastPathRad)) {
       const detail::SrsCandidate<S> full = core_.best_in_intervals(setup, q0);
       if (full.feasible && (!c.feasible || full.cost < c.cost)) {
@@ -53,12 +53,25 @@ class SrsArmIk {
         return r;
       }
     }
-    // No branch reaches the pose inside the limits: start from the least-violating one and
-    // let a fixed number of damped steps find the nearest pose the limits allow.
+    // No branch reaches the pose inside the limits: the least-violating branch, clamped.
+    // Out of reach, that is the arm stretched toward the target's wrist centre with the
+    // orientation kept. Where limits are the cause, a fixed number of damped steps may find
+    // a nearer pose; it is kept only if its weighted error is smaller.
     const detail::SrsCandidate<S> lv = core_.least_violating(setup, q0);
-    const DlsConfig<S> cfg{kPolishIterations, math::from_double<S>(0.01), math::from_double<S>(0.2),
-                           math::from_double<S>(0.2)};
-    return dls_refine_adaptive(chain_, target, lv.q, cfg, S(0), tolerance(), tolerance());
+    IkResult<S, 7> r;
+    r.q = lv.q;
+    pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
+    r.status = classify(r.position_error_m, r.orientation_error_rad, tolerance());
+    if (lv.position_exact) {
+      const DlsConfig<S> cfg{kPolishIterations, math::from_double<S>(0.01),
+                             math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.2)};
+      const IkResult<S, 7> p =
+          dls_refine_adaptive(chain_, target, lv.q, cfg, S(0), tolerance(), tolerance());
+      if (weighted(p) < weighted(r)) {
+        return p;
+      }
+    }
+    return r;
   }
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
@@ -74,8 +87,13 @@ class SrsArmIk {
   static constexpr double kFastPathRad = 0.35;
   /// Fixed DLS budget for targets no branch reaches.
   static constexpr int kPolishIterations = 24;
+  /// Weight of 1 rad of orientation error against position [m] when comparing answers.
+  static constexpr double kOrientationScaleM = 0.2;
 
  private:
+  static S weighted(const IkResult<S, 7>& r) noexcept {
+    return r.position_error_m + math::from_double<S>(kOrientationScaleM) * r.orientation_error_rad;
+  }
   static S max_step(const Joints& a, const Joints& b) noexcept {
     S m = S(0);
     for (std::size_t i = 0; i < 7; ++i) {

@@ -159,10 +159,21 @@ class SphericalTriple {
   /// conditioned, for the same reason.
   std::array<S, 3> angles(const math::Mat3<S>& m, const TripleForms<S>& p, S sigma,
                           const std::array<S, 3>& prev) const noexcept {
+    return angles(m, p, sigma, prev, middle_angle(p, sigma, prev[1]));
+  }
+
+  /// The middle angle alone (one acos), brought into its limits nearest prev.
+  S middle_angle(const TripleForms<S>& p, S sigma, S prev) const noexcept {
+    return fit(phi0_ + sigma * math::safe_acos(math::clamp(p[2], S(-1), S(1))), 1, prev);
+  }
+
+  /// angles() with the middle angle already computed by middle_angle().
+  std::array<S, 3> angles(const math::Mat3<S>& m, const TripleForms<S>& p, S sigma,
+                          const std::array<S, 3>& prev, S middle) const noexcept {
     const S d = math::clamp(p[2], S(-1), S(1));
     const S s_alpha = math::safe_sqrt(S(1) - d * d);
     std::array<S, 3> t{};
-    t[1] = fit(phi0_ + sigma * math::safe_acos(d), 1, prev[1]);
+    t[1] = middle;
     const S singular = math::from_double<S>(1e3 * math::ScalarTraits<S>::kEpsilon);
     const S well_conditioned = math::from_double<S>(1e4) *
                                math::sqrt(math::from_double<S>(math::ScalarTraits<S>::kEpsilon));

@@ -23,7 +23,6 @@ namespace teleop::kinematics::detail {
 template <class S>
 struct SrsCandidate {
   std::array<S, 7> q{};        ///< [rad], inside the limits when `feasible`
-  S psi = S(0);                ///< arm angle [rad] against this target's reference plane
   S cost = S(0);               ///< squared joint distance to q_prev [rad^2]
   bool feasible = false;       ///< every joint inside its limits with the pose exact
   bool position_exact = true;  ///< the wrist centre is reachable (elbow inside its limits)
@@ -52,6 +51,8 @@ template <class S>
 class SrsCore {
  public:
   using Joints = std::array<S, 7>;
+  /// 2 limits x 6 joints, 2 roots each.
+  static constexpr std::size_t kMaxRoots = 24;
 
   SrsCore(const SrsGeometry<S>& g, const Joints& lower, const Joints& upper) noexcept
       : g_(g),
@@ -114,19 +115,32 @@ class SrsCore {
 
   /// The branch (elbow index, shoulder sign, wrist sign) evaluated at arm angle psi.
   /// `violation`, when given, receives the total limit violation [rad] before clamping.
+  /// `sin_psi`/`cos_psi`, when given, spare the two trigonometric calls. `cost_bound`, when
+  /// given, stops early (an infeasible answer) once the elbow and the two middle joints
+  /// alone are already at least that far from q_prev [rad^2].
   SrsCandidate<S> evaluate(const ElbowBranch<S>& e, S psi, S sigma_s, S sigma_w,
-                           const Joints& q_prev, S* violation = nullptr) const noexcept {
-    const S sn = math::sin(psi);
-    const S cs = math::cos(psi);
-    const math::Mat3<S> m = e.shoulder.at(sn, cs);
-    const math::Mat3<S> mw = e.wrist.at(sn, cs);
+                           const Joints& q_prev, S* violation = nullptr, const S* sin_psi = nullptr,
+                           const S* cos_psi = nullptr,
+                           const S* cost_bound = nullptr) const noexcept {
+    const S sn = sin_psi != nullptr ? *sin_psi : math::sin(psi);
+    const S cs = cos_psi != nullptr ? *cos_psi : math::cos(psi);
     const TripleForms<S> ps = at(e.shoulder_forms, sn, cs);
     const TripleForms<S> pw = at(e.wrist_forms, sn, cs);
-    const std::array<S, 3> a = shoulder_.angles(m, ps, sigma_s, {q_prev[0], q_prev[1], q_prev[2]});
-    const std::array<S, 3> b = wrist_.angles(mw, pw, sigma_w, {q_prev[4], q_prev[5], q_prev[6]});
+    const S mid_s = shoulder_.middle_angle(ps, sigma_s, q_prev[1]);
+    const S mid_w = wrist_.middle_angle(pw, sigma_w, q_prev[5]);
     SrsCandidate<S> c;
+    if (cost_bound != nullptr &&
+        !(math::square(math::clamp(mid_s, lower_[1], upper_[1]) - q_prev[1]) +
+              math::square(e.q4 - q_prev[3]) +
+              math::square(math::clamp(mid_w, lower_[5], upper_[5]) - q_prev[5]) <
+          *cost_bound)) {
+      return c;
+    }
+    const std::array<S, 3> a = shoulder_.angles(e.shoulder.at(sn, cs), ps, sigma_s,
+                                                {q_prev[0], q_prev[1], q_prev[2]}, mid_s);
+    const std::array<S, 3> b =
+        wrist_.angles(e.wrist.at(sn, cs), pw, sigma_w, {q_prev[4], q_prev[5], q_prev[6]}, mid_w);
     c.q = {a[0], a[1], a[2], e.q4, b[0], b[1], b[2]};
-    c.psi = psi;
     c.position_exact = e.exact;
     c.feasible = e.exact;
     const S slack = math::from_double<S>(1e2 * math::ScalarTraits<S>::kEpsilon);
@@ -145,55 +159,88 @@ class SrsCore {
     return c;
   }
 
-  /// The best feasible candidate at psi = psi_prev of each elbow branch (the fast path of
-  /// continuous tracking); `feasible` is false when no branch is feasible there.
-  SrsCandidate<S> best_at_previous(const SrsSetup<S>& s, const Joints& q_prev) const noexcept {
-    SrsCandidate<S> best;
-    for (const ElbowBranch<S>& e : s.elbow) {
-      if (!e.valid) {
-        continue;
-      }
-      const S sn = math::sin(e.psi_prev);
-      const S cs = math::cos(e.psi_prev);
-      const TripleForms<S> ps = at(e.shoulder_forms, sn, cs);
-      const TripleForms<S> pw = at(e.wrist_forms, sn, cs);
-      for (int bs = 0; bs < 2; ++bs) {
-        const S sigma_s = bs == 0 ? S(1) : S(-1);
-        if (!e.exact || !shoulder_.feasible(ps, sigma_s)) {
-          continue;
-        }
-        for (int bw = 0; bw < 2; ++bw) {
-          const S sigma_w = bw == 0 ? S(1) : S(-1);
-          if (!wrist_.feasible(pw, sigma_w)) {
-            continue;
-          }
-          consider(best, evaluate(e, e.psi_prev, sigma_s, sigma_w, q_prev));
-        }
+  /// q_prev's own branch (elbow nearest q_prev's, shoulder and wrist signs of q_prev) at
+  /// psi = psi_prev: the fast path of continuous tracking, one evaluation. `feasible` is
+  /// false when that branch is not feasible there.
+  SrsCandidate<S> previous_branch_at_previous_psi(const SrsSetup<S>& s,
+                                                  const Joints& q_prev) const noexcept {
+    const ElbowBranch<S>* e = nullptr;
+    for (const ElbowBranch<S>& b : s.elbow) {
+      if (b.valid && b.exact &&
+          (e == nullptr || math::abs(b.q4 - q_prev[3]) < math::abs(e->q4 - q_prev[3]))) {
+        e = &b;
       }
     }
-    return best;
+    if (e == nullptr) {
+      return SrsCandidate<S>{};
+    }
+    const S sigma_s = shoulder_.branch_of(q_prev[1]);
+    const S sigma_w = wrist_.branch_of(q_prev[5]);
+    const S sn = math::sin(e->psi_prev);
+    const S cs = math::cos(e->psi_prev);
+    if (!shoulder_.feasible(at(e->shoulder_forms, sn, cs), sigma_s) ||
+        !wrist_.feasible(at(e->wrist_forms, sn, cs), sigma_w)) {
+      return SrsCandidate<S>{};
+    }
+    return evaluate(*e, e->psi_prev, sigma_s, sigma_w, q_prev, nullptr, &sn, &cs);
   }
 
   /// The full choice (steps 3-4): every branch at its feasible psi nearest psi_prev.
+  /// Shoulder and wrist arcs are found separately (each triple's feasibility changes only
+  /// at its own <= 12 roots) and merged. Angles travel as unit vectors (cos, sin) so that
+  /// the roots, the arc midpoints and the chosen psi cost square roots, not trigonometry.
   SrsCandidate<S> best_in_intervals(const SrsSetup<S>& s, const Joints& q_prev) const noexcept {
     SrsCandidate<S> best;
     for (const ElbowBranch<S>& e : s.elbow) {
       if (!e.valid || !e.exact) {
         continue;
       }
-      std::array<S, 25> roots{};
+      const UnitAngle prev = unit(math::cos(e.psi_prev), math::sin(e.psi_prev));
+      const TripleArcs sh = triple_arcs(shoulder_, e.shoulder_forms, prev);
+      const TripleArcs wr = triple_arcs(wrist_, e.wrist_forms, prev);
+      // Merge: after passing root k of a triple, that triple is on its arc k; before the
+      // first root it is on its last (wrapping) arc.
+      std::array<UnitAngle, kMaxRoots> roots{};
+      std::array<std::uint8_t, kMaxRoots> flags{};
       std::size_t n = 0;
-      collect_roots(shoulder_.limit_equations(e.shoulder_forms), roots, n);
-      collect_roots(wrist_.limit_equations(e.wrist_forms), roots, n);
-      sort(roots, n);
-      for (int bs = 0; bs < 2; ++bs) {
-        for (int bw = 0; bw < 2; ++bw) {
-          const S sigma_s = bs == 0 ? S(1) : S(-1);
-          const S sigma_w = bw == 0 ? S(1) : S(-1);
-          S psi = S(0);
-          if (nearest_feasible_psi(e, roots, n, sigma_s, sigma_w, psi)) {
-            consider(best, evaluate(e, psi, sigma_s, sigma_w, q_prev));
+      std::size_t i = 0;
+      std::size_t j = 0;
+      std::size_t arc_s = sh.n == 0 ? 0 : sh.n - 1;
+      std::size_t arc_w = wr.n == 0 ? 0 : wr.n - 1;
+      while (i < sh.n || j < wr.n) {
+        if (j >= wr.n || (i < sh.n && sh.roots[i].key <= wr.roots[j].key)) {
+          roots[n] = sh.roots[i];
+          arc_s = i++;
+        } else {
+          roots[n] = wr.roots[j];
+          arc_w = j++;
+        }
+        flags[n++] = combine_flags(sh.flags[arc_s], wr.flags[arc_w]);
+      }
+      std::size_t prev_arc = 0;
+      if (n == 0) {
+        flags[0] = combine_flags(sh.flags[0], wr.flags[0]);
+      } else {
+        for (std::size_t k = 0; k < n; ++k) {
+          if (in_arc(prev.key, roots[k].key, roots[k + 1 < n ? k + 1 : 0].key, n == 1)) {
+            prev_arc = k;
           }
+        }
+      }
+      for (std::uint8_t combo = 0; combo < 4; ++combo) {
+        const S sigma_s = (combo & 1U) == 0 ? S(1) : S(-1);
+        const S sigma_w = (combo & 2U) == 0 ? S(1) : S(-1);
+        const auto bit = static_cast<std::uint8_t>(1U << combo);
+        UnitAngle psi = prev;
+        bool found = (flags[prev_arc] & bit) != 0;
+        if (!found && n > 0) {
+          found = nearest_feasible_end(prev, roots, n, flags, bit, psi);
+        }
+        if (found) {
+          // The elbow and middle joints alone bound the cost from below: a branch already
+          // that far from q_prev is dropped before its four atan2 calls.
+          consider(best, evaluate(e, S(0), sigma_s, sigma_w, q_prev, nullptr, &psi.s, &psi.c,
+                                  best.feasible ? &best.cost : nullptr));
         }
       }
     }
@@ -266,28 +313,83 @@ class SrsCore {
     return {f[0].at(sn, cs), f[1].at(sn, cs), f[2].at(sn, cs), f[3].at(sn, cs), f[4].at(sn, cs)};
   }
 
-  static void collect_roots(const LimitEquations<S>& eq, std::array<S, 25>& roots,
+  // An angle as a unit vector with a pseudo-angle key, monotonic in the angle on [0, 2 pi):
+  // 1 - c on the upper half, 3 + c on the lower; sorting by it needs no atan2.
+  struct UnitAngle {
+    S c = S(1);
+    S s = S(0);
+    S key = S(0);
+  };
+
+  static UnitAngle unit(S c, S s) noexcept {
+    return UnitAngle{c, s, s >= S(0) ? S(1) - c : S(3) + c};
+  }
+
+  // One triple's limit crossings, sorted, and on each arc (from root k to root k + 1) which
+  // signs are feasible: bit 0 sigma = +1, bit 1 sigma = -1.
+  struct TripleArcs {
+    std::array<UnitAngle, kMaxRoots / 2> roots{};
+    std::array<std::uint8_t, kMaxRoots / 2> flags{};
+    std::size_t n = 0;
+  };
+
+  TripleArcs triple_arcs(const SphericalTriple<S>& t, const std::array<Harmonic<S>, 5>& forms,
+                         const UnitAngle& anywhere) const noexcept {
+    TripleArcs out;
+    collect_roots(t.limit_equations(forms), out.roots, out.n);
+    sort(out.roots, out.n);
+    const std::size_t arcs = out.n == 0 ? 1 : out.n;
+    for (std::size_t k = 0; k < arcs; ++k) {
+      const UnitAngle mid =
+          out.n == 0 ? anywhere
+                     : midpoint(out.roots[k], out.roots[k + 1 < out.n ? k + 1 : 0], out.n == 1);
+      const TripleForms<S> p = at(forms, mid.s, mid.c);
+      out.flags[k] = static_cast<std::uint8_t>((t.feasible(p, S(1)) ? 1U : 0U) |
+                                               (t.feasible(p, S(-1)) ? 2U : 0U));
+    }
+    return out;
+  }
+
+  // Shoulder bits (+, -) and wrist bits (+, -) to the four combination bits of a branch.
+  static std::uint8_t combine_flags(std::uint8_t sh, std::uint8_t wr) noexcept {
+    const bool sp = (sh & 1U) != 0;
+    const bool sn = (sh & 2U) != 0;
+    const bool wp = (wr & 1U) != 0;
+    const bool wn = (wr & 2U) != 0;
+    return static_cast<std::uint8_t>((sp && wp ? 1U : 0U) | (sn && wp ? 2U : 0U) |
+                                     (sp && wn ? 4U : 0U) | (sn && wn ? 8U : 0U));
+  }
+
+  // Roots of k_s sin + k_c cos + k_0 = 0, i.e. A cos + B sin = C with (A, B) = rho (cos phi,
+  // sin phi): psi = phi +- delta, cos(delta) = C / rho; built from sums of angles.
+  template <std::size_t M>
+  static void collect_roots(const LimitEquations<S>& eq, std::array<UnitAngle, M>& roots,
                             std::size_t& n) noexcept {
     const S tiny = math::from_double<S>(1e2 * math::ScalarTraits<S>::kEpsilon);
     for (const Harmonic<S>& h : eq) {
-      if (!(math::abs(h.k_s) + math::abs(h.k_c) > tiny)) {
+      const S rho2 = h.k_c * h.k_c + h.k_s * h.k_s;
+      if (!(rho2 > tiny * tiny)) {
         continue;
       }
-      // k_s sin + k_c cos + k_0 = 0  <=>  k_c cos + k_s sin = -k_0.
-      const AngleSolutions<S> r = solve_harmonic(h.k_c, h.k_s, -h.k_0, tiny);
-      if (r.count == 2 && !r.least_squares) {
-        for (std::size_t i = 0; i < 2 && n < roots.size(); ++i) {
-          roots[n++] = math::wrap_angle(r.theta[i]);
-        }
+      const S rho = math::sqrt(rho2);
+      const S cd = -h.k_0 / rho;
+      if (!(cd < S(1) && cd > S(-1)) || n + 2 > roots.size()) {
+        continue;  // no crossing (or a tangency, which changes no feasibility)
       }
+      const S sd = math::sqrt(S(1) - cd * cd);
+      const S cp = h.k_c / rho;
+      const S sp = h.k_s / rho;
+      roots[n++] = unit(cp * cd - sp * sd, sp * cd + cp * sd);
+      roots[n++] = unit(cp * cd + sp * sd, sp * cd - cp * sd);
     }
   }
 
-  static void sort(std::array<S, 25>& r, std::size_t n) noexcept {
+  template <std::size_t M>
+  static void sort(std::array<UnitAngle, M>& r, std::size_t n) noexcept {
     for (std::size_t i = 1; i < n; ++i) {
-      const S x = r[i];
+      const UnitAngle x = r[i];
       std::size_t j = i;
-      while (j > 0 && x < r[j - 1]) {
+      while (j > 0 && x.key < r[j - 1].key) {
         r[j] = r[j - 1];
         --j;
       }
@@ -295,54 +397,70 @@ class SrsCore {
     }
   }
 
-  bool feasible_at(const ElbowBranch<S>& e, S psi, S sigma_s, S sigma_w) const noexcept {
-    const S sn = math::sin(psi);
-    const S cs = math::cos(psi);
-    return shoulder_.feasible(at(e.shoulder_forms, sn, cs), sigma_s) &&
-           wrist_.feasible(at(e.wrist_forms, sn, cs), sigma_w);
-  }
-
-  // The feasible psi nearest psi_prev for one branch; false when the branch is infeasible
-  // for every psi. Arcs between consecutive roots are tested at their midpoints; the answer
-  // is psi_prev when its arc is feasible, else the nearest end of a feasible arc moved a
-  // little inside (psi is self-motion, so that costs no pose accuracy).
-  bool nearest_feasible_psi(const ElbowBranch<S>& e, const std::array<S, 25>& roots, std::size_t n,
-                            S sigma_s, S sigma_w, S& psi_out) const noexcept {
-    const S psi_prev = e.psi_prev;
-    if (n == 0) {
-      psi_out = psi_prev;
-      return feasible_at(e, psi_prev, sigma_s, sigma_w);
-    }
-    if (feasible_at(e, psi_prev, sigma_s, sigma_w)) {
-      psi_out = psi_prev;
+  // Is key k on the counter-clockwise arc from key a to key b (the whole circle if full)?
+  static bool in_arc(S k, S a, S b, bool full) noexcept {
+    if (full) {
       return true;
     }
-    const S two_pi = S(2) * math::pi<S>();
-    const S nudge = math::from_double<S>(1e-4);
-    bool found = false;
-    S best_dist = S(0);
+    return a <= b ? (a <= k && k < b) : (a <= k || k < b);
+  }
+
+  // The midpoint of the counter-clockwise arc a -> b, by the half-angle formulas.
+  static UnitAngle midpoint(const UnitAngle& a, const UnitAngle& b, bool full) noexcept {
+    if (full) {
+      return unit(-a.c, -a.s);
+    }
+    const S cos_w = math::clamp(a.c * b.c + a.s * b.s, S(-1), S(1));
+    const S sin_w = a.c * b.s - a.s * b.c;
+    const S ch = (sin_w >= S(0) ? S(1) : S(-1)) * math::safe_sqrt((S(1) + cos_w) / S(2));
+    const S sh = math::safe_sqrt((S(1) - cos_w) / S(2));
+    return unit(a.c * ch - a.s * sh, a.s * ch + a.c * sh);
+  }
+
+  // u rotated by the angle whose cosine and sine are (c, s).
+  static UnitAngle rotated(const UnitAngle& u, S c, S s) noexcept {
+    return unit(u.c * c - u.s * s, u.s * c + u.c * s);
+  }
+
+  // The end of a feasible arc nearest psi_prev, moved 1e-4 rad inside (or to the midpoint
+  // of a narrower arc): psi is self-motion, so that costs no pose accuracy, and it keeps
+  // the answer off the limit itself.
+  static bool nearest_feasible_end(const UnitAngle& prev,
+                                   const std::array<UnitAngle, kMaxRoots>& roots, std::size_t n,
+                                   const std::array<std::uint8_t, kMaxRoots>& flags,
+                                   std::uint8_t bit, UnitAngle& out) noexcept {
+    const S nudge_c = math::from_double<S>(0.99999999500000004);  // cos(1e-4)
+    const S nudge_s = math::from_double<S>(9.9999999833333e-05);  // sin(1e-4)
+    std::size_t best = n;
+    bool at_start = true;
+    S best_dot = S(0);
     for (std::size_t i = 0; i < n; ++i) {
-      const S a = roots[i];
-      const S b = i + 1 < n ? roots[i + 1] : roots[0] + two_pi;
-      const S width = b - a;
-      if (!(width > S(0))) {
+      if ((flags[i] & bit) == 0) {
         continue;
       }
-      if (!feasible_at(e, (a + b) / S(2), sigma_s, sigma_w)) {
-        continue;
-      }
-      const S inset = math::min(nudge, width / S(2));
-      const S da = math::abs(math::wrap_angle(a - psi_prev));
-      const S db = math::abs(math::wrap_angle(b - psi_prev));
-      const S cand = da <= db ? a + inset : b - inset;
-      const S dist = math::min(da, db);
-      if (!found || dist < best_dist) {
-        psi_out = math::wrap_angle(cand);
-        best_dist = dist;
-        found = true;
+      const UnitAngle& a = roots[i];
+      const UnitAngle& b = roots[i + 1 < n ? i + 1 : 0];
+      const S dot_a = prev.c * a.c + prev.s * a.s;  // nearer = larger cosine
+      const S dot_b = prev.c * b.c + prev.s * b.s;
+      const S dot = math::max(dot_a, dot_b);
+      if (best == n || dot > best_dot) {
+        best = i;
+        at_start = dot_a >= dot_b;
+        best_dot = dot;
       }
     }
-    return found;
+    if (best == n) {
+      return false;
+    }
+    const UnitAngle& a = roots[best];
+    const UnitAngle& b = roots[best + 1 < n ? best + 1 : 0];
+    const UnitAngle mid = midpoint(a, b, n == 1);
+    if (n > 1 && a.c * mid.c + a.s * mid.s > nudge_c) {
+      out = mid;  // narrower than two nudges
+    } else {
+      out = at_start ? rotated(a, nudge_c, nudge_s) : rotated(b, nudge_c, -nudge_s);
+    }
+    return true;
   }
 
   S fit_joint(S t, std::size_t j, S prev) const noexcept {
