@@ -87,7 +87,11 @@ class TiagoArmIk {
     }
     const tiago_ik_detail::WristTarget<S> t = tiago_ik_detail::wrist_target(geo_, goal);
 
-    // 1. Warm: the branch q_prev is on, at q_prev's q1.
+    // 1. Warm: the branch q_prev is on, at q_prev's q1 (one branch's work). q1 stays where
+    //    it is until a limit or the reach forces it to move: a target that moved along a
+    //    path with q1 fixed is tracked exactly, and the other joints take the motion.
+    //    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
+    //    q1 so that paths through the wrist singularity pass near it instead of through it.)
     const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
     const bool tracking = max_step(warm.q, seed) <= warm_jump_;
     if (warm.feasible() && tracking) {
@@ -114,9 +118,14 @@ class TiagoArmIk {
     }
 
     // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
-    //    first): the nearest feasible branch of the first sample that has one. Every
+    //    first). Cold: the nearest feasible branch of the first sample that has one. Warm
+    //    (tracking, but the local search failed): every sample, and the feasible answer
+    //    nearest q_prev, so the unavoidable jump is as small as the grid allows. Every
     //    branch's score at every grid sample is kept for stage 4.
     Candidate best_any = warm;
+    Candidate nearest{};
+    bool have_nearest = false;
+    S nearest_d = S(0);
     std::array<Candidate, tiago_ik_detail::kBranches> all{};
     std::array<std::array<S, tiago_ik_detail::kBranches>, kMaxGrid + 1> scores{};
     const int n = config_.scan_intervals;
@@ -124,8 +133,6 @@ class TiagoArmIk {
       const int grid = k < 0 ? -1 : static_cast<int>(bit_reversed(k, n) * n + 0.5);
       const S q1 = k < 0 ? seed[0] : grid_q1(grid);
       tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
-      const Candidate* found = nullptr;
-      S best_d = S(0);
       for (const Candidate& c : all) {
         if (grid >= 0) {
           scores[static_cast<std::size_t>(grid)][c.branch] = c.score();
@@ -135,15 +142,19 @@ class TiagoArmIk {
         }
         if (c.feasible()) {
           const S d = tiago_ik_detail::distance2(c.q, seed);
-          if (found == nullptr || d < best_d) {
-            found = &c;
-            best_d = d;
+          if (!have_nearest || d < nearest_d) {
+            nearest = c;
+            nearest_d = d;
+            have_nearest = true;
           }
         }
       }
-      if (found != nullptr) {
-        return finish(found->q, goal);
+      if (have_nearest && !tracking) {
+        break;
       }
+    }
+    if (have_nearest) {
+      return finish(nearest.q, goal);
     }
 
     // 4. Windows narrower than the grid step: each branch's local maxima of the score along
