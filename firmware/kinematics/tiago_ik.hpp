@@ -3,15 +3,17 @@
 // q1 is the free parameter: for a fixed q1 the other six joints have a closed form with up
 // to 8 branches (tiago_ik_detail.hpp). The redundancy is resolved by a bounded,
 // deterministic 1-D search over q1 that starts at the previous q1:
-//   1. warm: the branch nearest q_prev at q1 = q_prev[0] (one branch's work);
-//   2. scan: q1 samples stepping outward from q_prev[0], all 8 branches each, until one is
-//      exact and inside the soft limits; the nearest such branch is then moved back toward
-//      q_prev[0] by bisection on the limit margin (so q1 changes no more than it must);
-//   3. refine: when no sample is feasible, golden-section maximisation of the margin of the
-//      best few (branch, sample) pairs finds windows narrower than the sample step;
-//   4. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
-//      best candidate gives the nearest reachable pose (kOutOfReach or
-//      kOrientationUnreachable).
+//   1. warm: the branch q_prev is on, at q1 = q_prev[0] (one branch's work);
+//   2. local: that branch at q1 = q_prev[0] +- k * 0.015 rad, k = 1..8; the first feasible
+//      step is bisected back toward q_prev[0] (q1 moves no more than it must);
+//   3. scan: 129 q1 samples over the whole range in coarse-to-fine (bit-reversed) order, all
+//      8 branches each (a subtree is cut as soon as its elbow or shoulder fails); cold: the
+//      nearest feasible branch of the first sample that has one; warm: the feasible answer
+//      nearest q_prev over all samples;
+//   4. refine: when no sample is feasible, golden-section maximisation of the score of the
+//      best local maxima (per branch, along the grid) finds windows narrower than a step;
+//   5. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
+//      best candidate (kOutOfReach or kOrientationUnreachable).
 // Every loop has a compile-time or configured bound; there is no randomness.
 
 #include <array>
@@ -27,9 +29,9 @@
 
 namespace teleop::kinematics {
 
-/// The fixed bounds of the q1 search. The defaults reach the figures; the worst case
-/// is (2 scan_intervals + 1) x 8 branches + golden_candidates x golden_steps branches +
-/// dls_iterations DLS steps.
+/// The fixed bounds of the q1 search. The defaults reach the figures. Worst case:
+/// (1 + 2 local_steps + bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
+/// (golden_steps + 2) branch evaluations, then dls_iterations DLS steps.
 struct TiagoIkConfig {
   int scan_intervals = 128;          ///< q1's soft range is sampled in this many steps (2^k)
   int local_steps = 8;               ///< warm: q1 steps tried each side of q_prev[0]
