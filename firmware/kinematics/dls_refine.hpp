@@ -29,6 +29,31 @@ void pose_error(const ChainKinematics<S, N>& chain, const std::array<S, N>& q,
   orientation_error_rad = math::rotation_angle_between(x.rotation, target.rotation);
 }
 
+/// One damped least-squares step dq = J^T (J J^T + lambda2 I)^-1 e, scaled as a whole (so
+/// its direction is kept) to at most max_step [rad] in any joint. False when the system is
+/// not positive definite.
+template <class S, int kN>
+bool damped_step(const math::Mat<S, 6, kN>& j, const math::Vec<S, 6>& e, S lambda2, S max_step,
+                 math::Vec<S, kN>& dq) noexcept {
+  math::Mat<S, 6, 6> a = j * j.transpose();
+  for (int i = 0; i < 6; ++i) {
+    a(i, i) += lambda2;
+  }
+  math::Vec<S, 6> y;
+  if (!math::cholesky_solve<S, 6>(a, e, y)) {
+    return false;
+  }
+  dq = j.transpose() * y;
+  S largest = S(0);
+  for (int i = 0; i < kN; ++i) {
+    largest = math::max(largest, math::abs(dq(i)));
+  }
+  if (largest > max_step) {
+    dq *= max_step / largest;
+  }
+  return true;
+}
+
 /// Classifies a finished answer against the tolerances.
 template <class S>
 IkStatus classify(S position_error_m, S orientation_error_rad, const IkTolerance<S>& tol) noexcept {
@@ -77,20 +102,32 @@ IkResult<S, N> dls_refine_adaptive(const ChainKinematics<S, N>& chain, const mat
     math::Vec<S, 6> e;
     e.template head<3>() = ep;
     e.template tail<3>() = eo * w;
-    math::Mat<S, 6, 6> a = j * j.transpose();
     const S lambda2 = cfg.damping * cfg.damping + error_damping * e.squaredNorm();
-    for (int i = 0; i < 6; ++i) {
-      a(i, i) += lambda2;
-    }
-    math::Vec<S, 6> y;
-    if (!math::cholesky_solve<S, 6>(a, e, y)) {
+    math::Vec<S, kN> dq;
+    if (!damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
       break;
     }
-    const math::Vec<S, kN> dq = j.transpose() * y;
+    // Joints the step would push through a limit are locked there (moved onto it) and the
+    // step is solved again with the others, so that a limit does not stall the refinement
+    // while redundant joints can still do the work.
+    bool locked = false;
     for (int i = 0; i < kN; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      const S step = math::clamp(dq(i), -cfg.max_step_rad, cfg.max_step_rad);
-      q[ui] = math::clamp(q[ui] + step, chain.lower(ui), chain.upper(ui));
+      const S next = q[ui] + dq(i);
+      if (next < chain.lower(ui) || chain.upper(ui) < next) {
+        const S to_limit = math::clamp(next, chain.lower(ui), chain.upper(ui)) - q[ui];
+        e -= j.col(i) * to_limit;
+        q[ui] += to_limit;
+        j.col(i).setZero();
+        locked = true;
+      }
+    }
+    if (locked && !damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
+      break;
+    }
+    for (int i = 0; i < kN; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      q[ui] = math::clamp(q[ui] + dq(i), chain.lower(ui), chain.upper(ui));
     }
   }
   IkResult<S, N> r;

@@ -5,8 +5,9 @@
 // to meet in their least-squares centres) gives seeds that a fixed-iteration damped-least-
 // squares refinement with joint limits brings onto the exact chain. Seeds, in this order,
 // until one converges: q_prev itself when its pose is near the target (tracking), the model's
-// branch nearest q_prev at the previous arm angle, then the model at 7 more arm angles
-// psi_prev + k pi/4. Worst case: 8 seeds x kIterations DLS steps. docs/ik.md.
+// closed-form choice (branch nearest q_prev, psi nearest psi_prev inside the feasible
+// intervals), then all 8 model branches at psi_prev, psi_prev +- pi/2 and psi_prev + pi.
+// Worst case: kMaxSeeds x kIterations DLS steps, no randomness. docs/ik.md.
 
 #include <array>
 
@@ -27,7 +28,10 @@ class G1ArmIk {
   /// DLS steps from each seed.
   static constexpr int kIterations = 16;
   /// Seeds at most: q_prev, the model at psi_prev, the model at 7 more arm angles.
-  static constexpr int kMaxSeeds = 9;
+  /// Arm angles tried with every model branch.
+  static constexpr int kPsiSeeds = 4;
+  /// Seeds at most: q_prev, the model's closed-form choice, 8 branches at kPsiSeeds angles.
+  static constexpr int kMaxSeeds = 2 + 8 * kPsiSeeds;
   /// q_prev seeds the refinement directly when its pose is this near the target
   /// [m, weighted with kOrientationScaleM per rad].
   static constexpr double kWarmRadiusM = 0.08;
@@ -75,12 +79,22 @@ class G1ArmIk {
     if (attempt(c.q)) {
       return best;
     }
-    for (int k = 1; k < kMaxSeeds - 1; ++k) {
-      // psi_prev + pi/4, - pi/4, + pi/2, - pi/2, ...: nearest the previous arm angle first.
+    // Then every branch of the model at psi_prev, psi_prev + pi/2, - pi/2 and + pi: at each,
+    // the in-limit ones first and nearest q_prev first. Clamped (out-of-limit) model answers
+    // are seeds too: the exact chain's solution is often just inside where the model's is
+    // just outside.
+    for (int k = 0; k < kPsiSeeds; ++k) {
       const int m = (k + 1) / 2;
-      const S offset = S(k % 2 == 1 ? m : -m) * math::pi<S>() / S(4);
-      if (attempt(model_.best_at_offset(setup, offset, q0).q)) {
-        return best;
+      const S offset = S(k % 2 == 1 ? m : -m) * math::pi<S>() / S(2);
+      std::array<detail::SrsCandidate<S>, 8> seeds{};
+      for (int bi = 0; bi < 8; ++bi) {
+        seeds[static_cast<std::size_t>(bi)] = model_.branch_at_offset(setup, bi, offset, q0);
+      }
+      sort_seeds(seeds);
+      for (const detail::SrsCandidate<S>& sd : seeds) {
+        if (attempt(sd.q)) {
+          return best;
+        }
       }
     }
     return best;
@@ -108,6 +122,22 @@ class G1ArmIk {
     const double c = is_double() ? 1e-13 : 2e-6;
     const IkTolerance<S> converge{math::from_double<S>(c), math::from_double<S>(c)};
     return dls_refine_adaptive(chain_, target, seed, cfg, S(1), converge, tolerance());
+  }
+
+  // Feasible first, then nearest q_prev (insertion sort of 8).
+  static void sort_seeds(std::array<detail::SrsCandidate<S>, 8>& s) noexcept {
+    const auto before = [](const detail::SrsCandidate<S>& a, const detail::SrsCandidate<S>& b) {
+      return a.feasible != b.feasible ? a.feasible : a.cost < b.cost;
+    };
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      const detail::SrsCandidate<S> x = s[i];
+      std::size_t j = i;
+      while (j > 0 && before(x, s[j - 1])) {
+        s[j] = s[j - 1];
+        --j;
+      }
+      s[j] = x;
+    }
   }
 
   static S weighted(const IkResult<S, 7>& r) noexcept {

@@ -300,6 +300,21 @@ class SrsCore {
     return best.feasible ? best : any;
   }
 
+  /// Branch `index` (0..7: elbow = index / 4, shoulder sign bit 0, wrist sign bit 1) at arm
+  /// angle psi_prev + offset, clamped into the limits (G1 seeds); `feasible` says whether
+  /// clamping was needed. An invalid elbow gives an infeasible candidate at q_prev.
+  SrsCandidate<S> branch_at_offset(const SrsSetup<S>& s, int index, S offset,
+                                   const Joints& q_prev) const noexcept {
+    const ElbowBranch<S>& e = s.elbow[static_cast<std::size_t>(index / 4)];
+    if (!e.valid) {
+      SrsCandidate<S> c;
+      c.q = q_prev;
+      return c;
+    }
+    return evaluate(e, math::wrap_angle(e.psi_prev + offset), (index & 1) == 0 ? S(1) : S(-1),
+                    (index & 2) == 0 ? S(1) : S(-1), q_prev);
+  }
+
   const SrsGeometry<S>& geometry() const noexcept { return g_; }
 
  private:
