@@ -1,7 +1,7 @@
 #pragma once
 // <cmath>-like functions for Fixed in integer arithmetic only: sqrt, sin, cos, atan2, acos,
-// asin, abs, floor, isfinite. They live in teleop::math, next to the float/double overloads
-// of firmware/math/scalar.hpp, so both math::sqrt(x) and ADL find them.
+// asin, abs, floor, isfinite, and an exact wrap_angle. They live in teleop::math, next to the
+// float/double overloads of firmware/math/scalar.hpp, so both math::sqrt(x) and ADL find them.
 //
 // Every transcendental is computed in an internal Q31 format (int64, 31 fraction bits) and
 // rounded once to the caller's format, so in Q16.16 the error is the final rounding (0.5 LSB)
@@ -22,6 +22,7 @@ namespace fixed_detail {
 
 /// 2^64 / (2 pi), rounded: radians to 2^-64 turns.
 inline constexpr std::uint64_t kTurnsPerRadQ64 = 2935890503282001226ULL;
+inline constexpr std::int64_t kTwoPiQ31 = 13493037705LL;     ///< 2 pi * 2^31
 inline constexpr std::int64_t kPiQ31 = 6746518852LL;         ///< pi * 2^31
 inline constexpr std::int64_t kHalfPiQ31 = 3373259426LL;     ///< pi/2 * 2^31
 inline constexpr std::int64_t kQuarterPiQ31 = 1686629713LL;  ///< pi/4 * 2^31
@@ -242,6 +243,30 @@ constexpr Fixed<F, B, I> asin(Fixed<F, B, I> x) noexcept {
   const auto uy = static_cast<std::uint64_t>(r < 0 ? -r : r) << (30 - F);
   return fixed_detail::from_q31<Fixed<F, B, I>>(
       fixed_detail::atan2_q31(uy, r < 0, fixed_detail::unit_complement_q30<F>(r), false));
+}
+
+/// a wrapped to [-pi, pi) [rad] for any a in the range: values already inside are returned
+/// unchanged; others have the nearest multiple of 2 pi removed in Q31 (error <= 0.5 LSB plus
+/// 0.1 LSB at the ends of the Q16.16 range). More specialised than the generic wrap_angle of
+/// scalar.hpp, whose rounded 2 pi and (a + pi) / 2 pi saturate near the ends of the range.
+template <int F, class B, class I>
+constexpr Fixed<F, B, I> wrap_angle(Fixed<F, B, I> a) noexcept {
+  fixed_detail::check_format<F, B>();
+  constexpr std::int64_t kScale = std::int64_t{1} << (31 - F);
+  // pi rounded down to the format: raw values in [-kPiRaw, kPiRaw] are inside [-pi, pi).
+  constexpr std::int64_t kPiRaw = fixed_detail::kPiQ31 / kScale;
+  const std::int64_t r = a.raw();
+  if (-kPiRaw <= r && r <= kPiRaw) {
+    return a;
+  }
+  const std::int64_t x = r * kScale;  // Q31, |x| <= 2^62
+  const std::int64_t n = x + fixed_detail::kPiQ31;
+  // k = floor(n / 2 pi) with truncating division corrected toward minus infinity.
+  std::int64_t k = n / fixed_detail::kTwoPiQ31;
+  if (n % fixed_detail::kTwoPiQ31 != 0 && n < 0) {
+    --k;
+  }
+  return fixed_detail::from_q31<Fixed<F, B, I>>(x - k * fixed_detail::kTwoPiQ31);
 }
 
 /// |x|, saturating (the raw minimum maps to +max).

@@ -167,13 +167,35 @@ TEST(FixedMath, AbsFloorIsfinite_Exactly) {
   EXPECT_EQ(floor(Q(2)), Q(2));
 }
 
-TEST(FixedMath, WrapAngleAndGenericHelpers_InQ16) {
-  for (double a = -20.0; a <= 20.0; a += 0.01) {
-    const double expect = std::remainder(a, 2.0 * 3.14159265358979323846);
-    const double got = static_cast<double>(wrap_angle(Q(a)));
-    // 2 pi enters as a rounded constant: |k| (0.2 LSB) + the division's rounding.
-    EXPECT_NEAR(std::remainder(got - expect, 6.283185307179586), 0.0, 8 * kLsb) << a;
+TEST(FixedMath, WrapAngleIsExact_OverTheWholeRange) {
+  constexpr double kTwoPi = 6.283185307179586476925;
+  double worst = 0.0;
+  for (std::int64_t r = kRawLo; r <= kRawHi; r += scaled_stride(4099)) {
+    const Q a = Q::from_raw(static_cast<std::int32_t>(r));
+    const Q w = wrap_angle(a);
+    const double got = static_cast<double>(w);
+    ASSERT_GE(got, -3.14159265358979323846) << r;
+    ASSERT_LT(got, 3.14159265358979323846) << r;
+    // Same angle as a: the difference is a multiple of 2 pi up to the rounding.
+    const double e = std::fabs(std::remainder(got - static_cast<double>(a), kTwoPi)) / kLsb;
+    worst = e > worst ? e : worst;
   }
+  RecordProperty("max_lsb", std::to_string(worst));
+  EXPECT_LE(worst, 0.6);
+  // Inside [-pi, pi) nothing changes, bit for bit.
+  for (std::int32_t r = -205887; r <= 205887; r += static_cast<std::int32_t>(scaled_stride(7))) {
+    ASSERT_EQ(wrap_angle(Q::from_raw(r)).raw(), r);
+  }
+  // The ends of the range, where the generic a - 2 pi floor((a + pi) / 2 pi) saturates.
+  for (const std::int32_t r : {Q::kRawMax, Q::kRawMin, Q::kRawMax - 1}) {
+    const Q a = Q::from_raw(r);
+    EXPECT_LE(std::fabs(std::remainder(static_cast<double>(wrap_angle(a)) - static_cast<double>(a),
+                                       kTwoPi)),
+              0.6 * kLsb);
+  }
+}
+
+TEST(FixedMath, GenericHelpers_InQ16) {
   EXPECT_EQ(safe_sqrt(Q(-2)), Q(0));
   EXPECT_EQ(clamp(Q(5), Q(-1), Q(1)), Q(1));
   EXPECT_EQ(square(Q(3)), Q(9));
