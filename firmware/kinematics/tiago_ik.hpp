@@ -100,6 +100,12 @@ class TiagoArmIk {
       return finish(warm.q, goal);
     }
 
+    // Out of the elbow's reach for every q1 (closed form): straight to the nearest pose.
+    const tiago_ik_detail::ElbowReach<S> reach = tiago_ik_detail::elbow_reach(geo_, t.wrist);
+    if (!reach.reachable) {
+      return nearest_pose(t, goal, seed, tracking ? warm : best_at(t, reach.best_q1, seed));
+    }
+
     // 2. Local: the same branch with q1 stepped outward from q_prev[0] (the target moved a
     //    little and a limit or the reach boundary got in the way); the first feasible step is
     //    pulled back toward q_prev[0], so q1 moves no more than it must.
@@ -186,14 +192,8 @@ class TiagoArmIk {
       }
     }
 
-    // 5. Nothing exact inside the limits: the nearest reachable pose, by a fixed number of
-    //    DLS iterations from the best candidate (limits enforced throughout).
-    if (!best_any.complete) {
-      best_any = tiago_ik_detail::solve_branch(geo_, t, best_any.q[0], best_any.branch, seed);
-    }
-    const DlsConfig<S> dls{config_.dls_iterations, math::from_double<S>(0.02),
-                           math::from_double<S>(0.1), math::from_double<S>(0.2)};
-    return dls_refine(chain_, goal, best_any.q, dls, tol_);
+    // 5. Nothing exact inside the limits: the nearest reachable pose.
+    return nearest_pose(t, goal, seed, best_any);
   }
 
   /// Forward kinematics of the arm this solver inverts.
@@ -379,6 +379,32 @@ class TiagoArmIk {
       }
     }
     return best;
+  }
+
+  /// The complete candidate of best score among the 8 branches at q1.
+  Candidate best_at(const tiago_ik_detail::WristTarget<S>& t, S q1,
+                    const Joints& seed) const noexcept {
+    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
+    Candidate best = tiago_ik_detail::solve_branch(geo_, t, q1, 0, seed);
+    for (const Candidate& c : all) {
+      if (c.complete && c.score() > best.score()) {
+        best = c;
+      }
+    }
+    return best;
+  }
+
+  /// A fixed number of DLS iterations (joint limits enforced throughout) from `start`: the
+  /// nearest reachable pose, kOutOfReach or kOrientationUnreachable (kSolved if it converges).
+  IkResult<S, 7> nearest_pose(const tiago_ik_detail::WristTarget<S>& t, const math::Pose<S>& goal,
+                              const Joints& seed, Candidate start) const noexcept {
+    if (!start.complete) {
+      start = tiago_ik_detail::solve_branch(geo_, t, start.q[0], start.branch, seed);
+    }
+    const DlsConfig<S> dls{config_.dls_iterations, math::from_double<S>(0.02),
+                           math::from_double<S>(0.1), math::from_double<S>(0.2)};
+    return dls_refine(chain_, goal, start.q, dls, tol_);
   }
 
   IkResult<S, 7> finish(const Joints& q, const math::Pose<S>& goal) const noexcept {

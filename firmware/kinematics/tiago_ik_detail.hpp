@@ -400,4 +400,67 @@ Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
   return assemble(g, t, q1, e, ie, sh, is, ref, &iw, iw);
 }
 
+/// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
+/// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
+/// missed for every q1 the target is out of reach whatever the other joints do; `best_q1`
+/// is then the q1 that misses it least.
+template <class S>
+struct ElbowReach {
+  bool reachable;
+  S best_q1;
+};
+
+template <class S>
+ElbowReach<S> elbow_reach(const Geometry<S>& g, const V3<S>& wrist_target) noexcept {
+  const V3<S>& h = g.h[0];
+  const V3<S> u = wrist_target - g.p[0];
+  const V3<S> v = g.shoulder - g.p[0];
+  const S hu = h.dot(u);
+  const S hv = h.dot(v);
+  const S a = u.squaredNorm() + v.squaredNorm() - S(2) * hu * hv;
+  const S b = u.dot(V3<S>(v - h * hv));
+  const S c = u.dot(h.cross(v));
+  const S r = math::sqrt(b * b + c * c);
+  const S theta0 = math::atan2(c, b);
+  // Extremes of cos(q1 - theta0) over [lo, hi]: the ends, and theta0 (+pi) when inside.
+  const S lo = g.lo[0];
+  const S hi = g.hi[0];
+  S cos_max = math::cos(lo - theta0);
+  S at_max = lo;
+  S cos_min = cos_max;
+  S at_min = lo;
+  const S c_hi = math::cos(hi - theta0);
+  if (c_hi > cos_max) {
+    cos_max = c_hi;
+    at_max = hi;
+  }
+  if (c_hi < cos_min) {
+    cos_min = c_hi;
+    at_min = hi;
+  }
+  const S two_pi = S(2) * math::pi<S>();
+  const S peak = theta0 + two_pi * math::floor((hi - theta0) / two_pi);  // <= hi
+  if (peak >= lo) {
+    cos_max = S(1);
+    at_max = peak;
+  }
+  const S trough =
+      theta0 + math::pi<S>() + two_pi * math::floor((hi - theta0 - math::pi<S>()) / two_pi);
+  if (trough >= lo) {
+    cos_min = S(-1);
+    at_min = trough;
+  }
+  const S d2_min = a - S(2) * r * cos_max;
+  const S d2_max = a - S(2) * r * cos_min;
+  const S band_hi = S(2) * (g.elbow_k4 + g.elbow_rho);
+  const S band_lo = S(2) * (g.elbow_k4 - g.elbow_rho);
+  if (d2_min > band_hi) {
+    return {false, at_max};  // too far for every q1: the q1 that comes nearest
+  }
+  if (d2_max < band_lo) {
+    return {false, at_min};  // too close for every q1
+  }
+  return {true, at_max};
+}
+
 }  // namespace teleop::kinematics::tiago_ik_detail

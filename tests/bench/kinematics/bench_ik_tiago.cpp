@@ -5,6 +5,8 @@
 // Counters: solve_rate (position and orientation error both below 1e-5, as TRAC-IK's tests
 // count), max_error_m (worst position error over all targets), and the per-solve latency
 // percentiles p50_us, p90_us, p99_us, max_us from one timed pass over the targets.
+// BM_IkWorstCase/tiago/double/unreachable: the same cold targets moved 1 m out of reach,
+// where every stage of the bounded search runs (solve_rate is 0 by construction).
 
 #include <benchmark/benchmark.h>
 
@@ -45,8 +47,11 @@ std::array<S, 7> random_q(const TiagoArmIk<S>& ik, std::mt19937_64& rng) {
   return q;
 }
 
+enum class Kind { kCold, kWarm, kUnreachable };
+
 template <class S>
-Problem<S> make_problem(const TiagoArmIk<S>& ik, bool warm) {
+Problem<S> make_problem(const TiagoArmIk<S>& ik, Kind kind) {
+  const bool warm = kind == Kind::kWarm;
   Problem<S> p;
   std::mt19937_64 rng(20240611);
   if (!warm) {
@@ -74,14 +79,19 @@ Problem<S> make_problem(const TiagoArmIk<S>& ik, bool warm) {
   }
   for (const auto& q : p.truth) {
     p.targets.push_back(ik.chain().fk(q));
+    if (kind == Kind::kUnreachable) {
+      // 1 m further ahead: out of reach, so every solve runs the whole bounded search.
+      p.targets.back().translation.x() += math::from_double<S>(1.0);
+    }
   }
   return p;
 }
 
 template <class S>
-void bm_ik(benchmark::State& state, bool warm) {
+void bm_ik(benchmark::State& state, Kind kind) {
+  const bool warm = kind == Kind::kWarm;
   const TiagoArmIk<S> ik(teleop::robots::kTiagoSpec.arms[teleop::robots::kRight]);
-  const Problem<S> p = make_problem(ik, warm);
+  const Problem<S> p = make_problem(ik, kind);
   const std::array<S, 7> mid = ik.mid_range();
 
   // One timed pass: quality counters and per-solve latency percentiles.
@@ -137,13 +147,17 @@ void bm_ik(benchmark::State& state, bool warm) {
 }
 
 const bool kRegistered = [] {
-  benchmark::RegisterBenchmark("BM_Ik/tiago/double/cold", bm_ik<double>, false)
+  benchmark::RegisterBenchmark("BM_Ik/tiago/double/cold", bm_ik<double>, Kind::kCold)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_Ik/tiago/double/warm", bm_ik<double>, true)
+  benchmark::RegisterBenchmark("BM_Ik/tiago/double/warm", bm_ik<double>, Kind::kWarm)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_Ik/tiago/float/cold", bm_ik<float>, false)
+  benchmark::RegisterBenchmark("BM_Ik/tiago/float/cold", bm_ik<float>, Kind::kCold)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_Ik/tiago/float/warm", bm_ik<float>, true)
+  benchmark::RegisterBenchmark("BM_Ik/tiago/float/warm", bm_ik<float>, Kind::kWarm)
+      ->Unit(benchmark::kMicrosecond);
+  // The bounded worst case: nothing feasible, so scan, refinement and DLS all run.
+  benchmark::RegisterBenchmark("BM_IkWorstCase/tiago/double/unreachable", bm_ik<double>,
+                               Kind::kUnreachable)
       ->Unit(benchmark::kMicrosecond);
   return true;
 }();
