@@ -27,6 +27,19 @@ SECTIONS
    * never used (no exceptions). */
   .ARM.exidx : { *(.ARM.exidx* .gnu.linkonce.armexidx.*) } > FLASH
 
+  /* The one stack (main and handlers), 8-byte aligned as the AAPCS requires, placed at
+   * the BOTTOM of RAM so that an overflow runs off the start of RAM into unmapped memory
+   * and faults, instead of silently overwriting .bss. Its size is part of the RAM figure
+   * (arm-none-eabi-size reports it as .stack). */
+  .stack (NOLOAD) :
+  {
+    . = ALIGN(8);
+    __stack_bottom = .;
+    . += __stack_size;
+    . = ALIGN(8);
+    __stack_top = .;
+  } > RAM
+
   /* Initialised data: stored in flash, copied to RAM by the reset handler. */
   .data :
   {
@@ -44,17 +57,6 @@ SECTIONS
     *(.bss .bss.* COMMON)
     . = ALIGN(4);
     __bss_end = .;
-  } > RAM
-
-  /* The one stack (main and handlers), 8-byte aligned as the AAPCS requires. Its size is
-   * part of the RAM figure, so arm-none-eabi-size reports RAM including the stack. */
-  .stack (NOLOAD) :
-  {
-    . = ALIGN(8);
-    __stack_bottom = .;
-    . += __stack_size;
-    . = ALIGN(8);
-    __stack_top = .;
   } > RAM
 
   /* No heap region exists: nothing here defines end/_end/__heap_start, so even a

@@ -6,5 +6,5 @@ MEMORY
   FLASH (rx)  : ORIGIN = 0x00000000, LENGTH = 128K
   RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 32K
 }
-__stack_size = 8K;
+__stack_size = 12K;  /* the static worst case of a tick is checked against it */
 INCLUDE cortex_m_sections.ld

@@ -1,7 +1,7 @@
 #pragma once
 // Stack high-water mark by painting: fill the unused stack with a pattern, run, then find
 // the deepest word that no longer holds it. A run-time cross-check of the static bound from
-// tools/stack-usage (a measured peak can only be at or below the true worst case).
+// tools/stack-usage-elf (a measured peak can only be at or below the true worst case).
 
 #include <cstddef>
 #include <cstdint>

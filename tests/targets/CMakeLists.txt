@@ -25,7 +25,7 @@ function(teleop_bare_metal_image name)
                       -Wl,-Map=$<TARGET_FILE:${name}>.map -Wl,--print-memory-usage)
   set_target_properties(${name} PROPERTIES SUFFIX .elf LINK_DEPENDS
                         "${PROJECT_SOURCE_DIR}/linker/${board_ld};${PROJECT_SOURCE_DIR}/linker/cortex_m_sections.ld"
-                        # ccache does not keep the -fcallgraph-info .ci files tools/stack-usage reads.
+                        # ccache does not keep the -fcallgraph-info .ci files tools/stack-usage-elf reads.
                         CXX_COMPILER_LAUNCHER "")
 endfunction()
 

@@ -1,7 +1,9 @@
 // The Cortex-M trace image: kTraceTicks ticks of Core<Q16_16, TiagoProfile> against the
 // scripted operator, then one semihosting line with the trace hash (compared with the
 // host's and aarch64's by tools/check-targets), instructions per tick and the stack peak.
-// Exit code 0 through semihosting; faults and failed asserts exit non-zero (startup.cpp).
+// Exit code 0 through semihosting; 3 when the fixed-point self-test
+// (firmware/math/fixed_selftest.hpp) differs from its golden hash; faults and failed
+// asserts exit non-zero too (startup.cpp).
 //
 // Instruction counts are meaningful only under `qemu-system-arm -icount shift=0`, where
 // virtual time advances 1 ns per instruction; the SysTick factor is calibrated here on a
@@ -10,6 +12,7 @@
 #include <cstdint>
 
 #include "firmware/math/fixed_point.hpp"
+#include "firmware/math/fixed_selftest.hpp"
 #include "hal/bare_metal/line_buffer.hpp"
 #include "hal/bare_metal/semihosting.hpp"
 #include "hal/bare_metal/stack_watermark.hpp"
@@ -51,7 +54,7 @@ struct TickCost {
 };
 
 /// One tick, the same calls in the same order as hal::run_ticks (the host's run), timed
-/// apart. Out of line so that tools/stack-usage can take it as the root of "a tick's stack"
+/// apart. Out of line so that tools/stack-usage-elf can take it as the root of "a tick's stack"
 /// (its frame holds the tick's Output).
 /// Everything a tick touches; passed as one pointer so that no argument lives on the
 /// caller's stack (the stack figures are then the tick's alone).
@@ -94,6 +97,11 @@ int main() {
   bm::spin_instructions(kCalibrationTurns);
   const std::uint32_t calibration = bm::SysTickCounter::elapsed(c0, clock.now());
 
+  // The fixed-point kernels' own bit-exactness check, at run time on this core: the seed
+  // goes through a volatile so the compiler cannot fold the hash at compile time.
+  volatile std::uint32_t seed = teleop::math::kFixedSelftestSeed;
+  const std::uint32_t selftest = teleop::math::fixed_selftest_hash(seed);
+
   const TickContext ctx{core, hal, in, state, clock};
   bm::paint_stack();
   const std::uintptr_t sp_before_tick = bm::stack_pointer();
@@ -122,7 +130,13 @@ int main() {
       .append_dec(tick_stack)
       .append(" systick_counts_per_2M_insn=")
       .append_dec(calibration)
+      .append(" fixed_selftest=")
+      .append_hex(selftest)
       .append("\n");
   bm::write0(line.c_str());
+  if (selftest != teleop::math::kFixedSelftestGolden) {
+    bm::write0("teleop: fixed-point self-test differs from the golden hash\n");
+    return 3;
+  }
   return 0;
 }
