@@ -25,12 +25,15 @@ class CoreController final : public Controller {
 }  // namespace
 
 std::vector<std::string> profile_names() {
-  return {"tiago"};
+  return {"tiago", "g1"};
 }
 
 std::unique_ptr<Controller> make_core_controller(const std::string& profile, double time_limit_s) {
   if (profile == "tiago") {
     return std::make_unique<CoreController<robots::TiagoProfile>>(time_limit_s);
+  }
+  if (profile == "g1") {
+    return std::make_unique<CoreController<robots::G1Profile>>(time_limit_s);
   }
   return nullptr;
 }

@@ -55,6 +55,43 @@ inline TargetFn carry_to(std::size_t side, std::string name, Vec3 centre) {
   };
 }
 
+/// The hand's own position, fixed the first time it is asked for: "hold it here".
+inline TargetFn hand_here(std::size_t side) {
+  auto fixed = std::make_shared<std::optional<Vec3>>();
+  return [fixed, side](const Observation& obs) {
+    if (!fixed->has_value()) {
+      *fixed = obs.plant->gripper_pose(side).translation;
+    }
+    return fixed->value();
+  };
+}
+
+/// A point given in the base frame (x forward, y left) at a world height `z_m`: where a
+/// person tucks a hand in while driving.
+inline TargetFn in_base(double x_m, double y_m, double z_m) {
+  return [x_m, y_m, z_m](const Observation& obs) {
+    const Vec3 p = obs.plant->base_pose() * Vec3(x_m, y_m, 0.0);
+    return Vec3(p.x(), p.y(), z_m);
+  };
+}
+
+/// Where gripper `side` must be so that the bottle's mouth is `above_m` over the mug's rim
+/// centre: followed while the bottle turns, so the blocks fall into the mug.
+inline TargetFn pour_over(std::size_t side, std::string bottle, std::string mug, double above_m) {
+  return [side, bottle = std::move(bottle), mug = std::move(mug), above_m](const Observation& obs) {
+    const ObjectState* b = obs.objects->find(bottle);
+    const ObjectState* m = obs.objects->find(mug);
+    const Vec3 g = obs.plant->gripper_pose(side).translation;
+    if (b == nullptr || m == nullptr) {
+      return g;
+    }
+    const Vec3 mouth = b->position + b->rotation * Vec3(0, 0, b->spec.half_height_m);
+    const Vec3 want(m->position.x(), m->position.y(),
+                    m->position.z() + m->spec.half_height_m + above_m);
+    return Vec3(want + (g - mouth));
+  };
+}
+
 /// The phases of picking `name` with `side`: look, hover above, descend, close, lift.
 inline void pick(Plan& plan, std::size_t side, const std::string& name, double lift_m = 0.12) {
   Phase approach;

@@ -166,11 +166,56 @@ class ClutchAction final : public Action {
   Press press_;
 };
 
+/// A person's fix for an arm that stopped following (the core holds it when the IK cannot
+/// reach the target): let go of the clutch and take it again, which re-anchors the control
+/// origin at where the hand really is. Returns true while it is busy doing so.
+class StallRecovery {
+ public:
+  explicit StallRecovery(std::size_t side)
+      : side_(side), pause_(side, false), engage_(side, true) {}
+  bool step(OperatorContext& ctx) {
+    if (state_ == 0) {
+      const bool stuck =
+          ctx.status().arms[side_].ik_status != 0 && ctx.plant().gripper_speed(side_) < 0.01;
+      stuck_s_ = stuck ? stuck_s_ + ctx.dt_s : 0.0;
+      if (stuck_s_ > 1.0 && count_ < 6) {
+        state_ = 1;
+        ++count_;
+        stuck_s_ = 0.0;
+      }
+      return false;
+    }
+    if (state_ == 1 && pause_.step(ctx)) {
+      state_ = 2;
+    } else if (state_ == 2 && engage_.step(ctx)) {
+      state_ = 0;
+      pause_ = ClutchAction(side_, false);
+      engage_ = ClutchAction(side_, true);
+    }
+    return true;
+  }
+
+ private:
+  std::size_t side_;
+  ClutchAction pause_;
+  ClutchAction engage_;
+  int state_ = 0;
+  int count_ = 0;
+  double stuck_s_ = 0.0;
+};
+
 class ReachAction final : public Action {
  public:
   ReachAction(std::size_t side, TargetFn target, bool fine)
-      : side_(side), target_(std::move(target)), fine_(fine), clutch_(side, true) {}
+      : side_(side),
+        target_(std::move(target)),
+        fine_(fine),
+        clutch_(side, true),
+        recovery_(side) {}
   bool step(OperatorContext& ctx) override {
+    if (recovery_.step(ctx)) {
+      return false;
+    }
     if (!ctx.status().arms[side_].engaged || !ctx.tracks[side_].engaged) {
       clutch_.step(ctx);
       return false;
@@ -188,6 +233,7 @@ class ReachAction final : public Action {
   TargetFn target_;
   bool fine_;
   ClutchAction clutch_;
+  StallRecovery recovery_;
 };
 
 class RotateAction final : public Action {
@@ -200,8 +246,12 @@ class RotateAction final : public Action {
         rate_(rate),
         hold_(std::move(hold)),
         until_(std::move(until)),
-        clutch_(side, true) {}
+        clutch_(side, true),
+        recovery_(side) {}
   bool step(OperatorContext& ctx) override {
+    if (recovery_.step(ctx)) {
+      return false;
+    }
     if (!ctx.status().arms[side_].engaged || !ctx.tracks[side_].engaged) {
       clutch_.step(ctx);
       return false;
@@ -212,17 +262,20 @@ class RotateAction final : public Action {
     const double err =
         hold_ ? track_hand(ctx, side_, hold_(ctx.obs), ctx.style.fine_speed_mps) : 0.0;
     const double step = std::min(std::abs(angle_) - turned_, rate_ * ctx.dt_s);
-    if (step > 0.0 && err < 0.03) {
+    if (step > 0.0) {
       const double signed_step = angle_ < 0.0 ? -step : step;
       const Mat3 r = math::axis_angle_to_matrix(axis_, signed_step);
       const Mat3& c = stage_to_robot();
       ctx.hands[side_].rotation_stage = c.transpose() * r * c * ctx.hands[side_].rotation_stage;
       turned_ += step;
     }
-    return turned_ >= std::abs(angle_) - 1e-9 && err < ctx.style.reach_tolerance_m * 2.0 && !until_;
+    // Done when turned all the way; the hold is best effort (the IK may not reach both).
+    (void)err;
+    return turned_ >= std::abs(angle_) - 1e-9;
   }
   std::string describe() const override {
-    return std::string("turn ") + (side_ == 0 ? "left" : "right") + " hand";
+    return std::string("turn ") + (side_ == 0 ? "left" : "right") + " hand " +
+           std::to_string(turned_);
   }
 
  private:
@@ -232,6 +285,7 @@ class RotateAction final : public Action {
   TargetFn hold_;
   std::function<bool(const Observation&)> until_;
   ClutchAction clutch_;
+  StallRecovery recovery_;
   double turned_ = 0.0;
 };
 
