@@ -7,7 +7,8 @@
 // until one converges: q_prev itself when its pose is near the target (tracking), the model's
 // closed-form choice (branch nearest q_prev, psi nearest psi_prev inside the feasible
 // intervals), then all 8 model branches at psi_prev, psi_prev +- pi/2 and psi_prev + pi.
-// Worst case: kMaxSeeds x kIterations DLS steps, no randomness. docs/ik.md.
+// Worst case: kMaxSeeds x (kIterations + kPolishIterations) DLS steps, no randomness.
+// docs/ik.md.
 
 #include <array>
 
@@ -28,6 +29,9 @@ class G1ArmIk {
   /// DLS steps from each seed.
   static constexpr int kIterations = 16;
   /// Seeds at most: q_prev, the model at psi_prev, the model at 7 more arm angles.
+  /// Extra steps for a seed that ended within kPolishRadiusM [m, weighted] of the target.
+  static constexpr int kPolishIterations = 8;
+  static constexpr double kPolishRadiusM = 1e-3;
   /// Arm angles tried with every model branch.
   static constexpr int kPsiSeeds = 4;
   /// Seeds at most: q_prev, the model's closed-form choice, 8 branches at kPsiSeeds angles.
@@ -105,9 +109,9 @@ class G1ArmIk {
   /// The S-R-S model the seeds come from (for tests and docs).
   const detail::SrsGeometry<S>& model() const noexcept { return model_geometry_; }
 
-  /// Tolerances of kSolved: 1e-7 m / 1e-7 rad in double, 1e-4 in float.
+  /// Tolerances of kSolved: 1e-9 m / 1e-9 rad in double, 1e-4 in float.
   static IkTolerance<S> tolerance() noexcept {
-    const double t = is_double() ? 1e-7 : 1e-4;
+    const double t = is_double() ? 1e-9 : 1e-4;
     return {math::from_double<S>(t), math::from_double<S>(t)};
   }
 
@@ -116,12 +120,19 @@ class G1ArmIk {
 
   IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed) const noexcept {
     // Levenberg-Marquardt-like damping (large far away, vanishing near the answer) so that
-    // the last steps converge quadratically to working precision.
+    // the last steps converge quadratically to working precision. A seed that got close
+    // (within kPolishRadiusM) but not to tolerance gets kPolishIterations more steps.
     const DlsConfig<S> cfg{kIterations, math::from_double<S>(1e-6),
                            math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.3)};
     const double c = is_double() ? 1e-13 : 2e-6;
     const IkTolerance<S> converge{math::from_double<S>(c), math::from_double<S>(c)};
-    return dls_refine_adaptive(chain_, target, seed, cfg, S(1), converge, tolerance());
+    IkResult<S, 7> r = dls_refine_adaptive(chain_, target, seed, cfg, S(1), converge, tolerance());
+    if (r.status != IkStatus::kSolved && weighted(r) < math::from_double<S>(kPolishRadiusM)) {
+      const DlsConfig<S> polish{kPolishIterations, cfg.damping, cfg.orientation_scale_m,
+                                cfg.max_step_rad};
+      r = dls_refine_adaptive(chain_, target, r.q, polish, S(1), converge, tolerance());
+    }
+    return r;
   }
 
   // Feasible first, then nearest q_prev (insertion sort of 8).

@@ -76,9 +76,9 @@ class SrsArmIk {
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
 
-  /// Tolerances of kSolved: 1e-7 m / 1e-7 rad in double, 1e-4 in float.
+  /// Tolerances of kSolved: 1e-9 m / 1e-9 rad in double, 1e-4 in float.
   static IkTolerance<S> tolerance() noexcept {
-    const double t = math::ScalarTraits<S>::kEpsilon < 1e-10 ? 1e-7 : 1e-4;
+    const double t = math::ScalarTraits<S>::kEpsilon < 1e-10 ? 1e-9 : 1e-4;
     return {math::from_double<S>(t), math::from_double<S>(t)};
   }
 
