@@ -82,8 +82,9 @@ constexpr ArmSpec make_arm(double side) {
   };
 }
 
-/// torso_link above the floor with the robot standing [m]: pelvis at 0.793 (unitree_mujoco
-/// g1 scene's initial pelvis height) + waist_roll_joint origin z 0.044; x -0.0039635.
+/// torso_link above the floor with the robot standing [m]: pelvis at 0.793 (the standing
+/// pelvis height of unitree_ros g1_29dof_rev_1_0.xml, <body name="pelvis" pos="0 0 0.793">)
+/// + waist_roll_joint origin z 0.044 (waist joints at 0); x -0.0039635.
 inline constexpr double kTorsoHeight = 0.793 + 0.044;
 }  // namespace g1_detail
 
