@@ -9,6 +9,7 @@
 
 #include "firmware/control/control_params.hpp"
 #include "firmware/control/input_mapping.hpp"
+#include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
 #include "firmware/robots/robot_spec.hpp"
 #include "hal/status.hpp"
@@ -201,7 +202,17 @@ class ArmController {
       return;
     }
     if (r.status != kinematics::IkStatus::kSolved) {
+      // Out of reach: follow the solver's nearest pose only while it brings the hand closer
+      // than the current command does, so that a target beyond reach gives a still arm,
+      // never one that chatters between nearest-pose answers.
       out.flags.reach = true;
+      S now_p = S(0);
+      S now_o = S(0);
+      kinematics::pose_error(ik_.chain(), q_, target, now_p, now_o);
+      const S w = math::from_double<S>(0.1);  // 0.1 m per rad
+      if (!(r.position_error_m + w * r.orientation_error_rad < now_p + w * now_o)) {
+        return;
+      }
     }
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
       if (ik_jump_ < math::abs(r.q[j] - q_[j]) || !math::isfinite(r.q[j])) {

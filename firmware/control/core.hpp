@@ -181,7 +181,11 @@ class Core {
     bi.stop = !link_alive || kTimeoutTicks < invalid_pad_ticks_;
     bi.hold = !pads_valid;
     if (kParams.assist.base_yaw_at_head_pan_limit && (head.limits & hal::kLimitHeadPan) != 0U) {
-      const S beyond = head.pan_unclamped_rad - head.pan_tilt_rad[0];
+      // Turn toward where the operator looks: the pan the head cannot follow.
+      const S beyond =
+          head.pan_unclamped_rad - math::clamp(head.pan_unclamped_rad,
+                                               math::from_double<S>(kSpec.head.pan_lower_rad),
+                                               math::from_double<S>(kSpec.head.pan_upper_rad));
       bi.extra_yaw_radps = pan_yaw_gain_ * beyond;
     }
     const BaseOut<S> base = base_.step(bi);

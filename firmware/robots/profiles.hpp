@@ -5,6 +5,7 @@
 // analytic solver exists.
 
 #include "firmware/control/control_params.hpp"
+#include "firmware/kinematics/dls_arm_ik.hpp"
 #include "firmware/kinematics/g1_ik.hpp"
 #include "firmware/kinematics/srs_ik.hpp"
 #include "firmware/kinematics/tiago_ik.hpp"

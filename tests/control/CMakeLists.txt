@@ -3,6 +3,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   head_test.cpp
   arm_test.cpp
   torso_base_test.cpp
+  device_assist_test.cpp
   safety_test.cpp
   golden_test.cpp
   property_test.cpp)

@@ -80,12 +80,13 @@ class Fuzzer {
   int freeze_ = 0;
 };
 
-TEST(Property, RandomAndInvalidInputNeverGivesACommandOutsideTheLimits) {
-  const long ticks = testing::scaled(1000000);
-  Loop<double> loop(0.1);
-  Fuzzer fuzz(20251213);
-  const robots::RobotSpec& spec = robots::kTiagoSpec;
-  const auto& p = robots::kTiagoParams;
+/// Runs `ticks` fuzzed ticks of Core<double, Profile> and counts commands outside the limits.
+template <class Profile>
+long violations_in(long ticks, unsigned seed) {
+  Loop<double, Profile> loop(Profile::kSpec.torso.has_lift ? 0.1 : 0.0);
+  Fuzzer fuzz(seed);
+  const robots::RobotSpec& spec = Profile::kSpec;
+  const auto& p = Profile::kParams;
   const double dt = 1.0 / p.tick_rate_hz;
   const double eps = 1e-12;
   hal::Command<double> prev = loop.tick().command;
@@ -141,8 +142,19 @@ TEST(Property, RandomAndInvalidInputNeverGivesACommandOutsideTheLimits) {
     }
     prev = c;
   }
-  EXPECT_EQ(violations, 0);
+  return violations;
+}
+
+TEST(Property, RandomAndInvalidInputNeverGivesACommandOutsideTheLimits) {
+  const long ticks = testing::scaled(1000000);
+  EXPECT_EQ(violations_in<robots::TiagoProfile>(ticks, 20251213), 0);
   RecordProperty("ticks", static_cast<int>(ticks));
+}
+
+TEST(Property, OtherProfilesStayInsideTheirLimits) {
+  const long ticks = testing::scaled(100000);
+  EXPECT_EQ(violations_in<robots::G1Profile>(ticks, 7), 0);
+  EXPECT_EQ(violations_in<robots::SrsProfile>(ticks, 11), 0);
 }
 
 }  // namespace

@@ -43,6 +43,7 @@ void BM_Tick(benchmark::State& bs) {
   in.hands[0].pad = {S(0), math::from_double<S>(0.8)};
   in.hands[0].pad_pressed = true;
   std::uint32_t k = 0;
+  double engaged_ticks = 0.0;
   for (auto _ : bs) {
     // A slow circle (2 mm per tick at most) for each hand, a slow head yaw.
     const double w = 0.004 * static_cast<double>(k % 100000U);
@@ -57,9 +58,12 @@ void BM_Tick(benchmark::State& bs) {
     const auto out = core.step(in, st);
     st.arm_q_rad = out.command.arm_q_rad;
     benchmark::DoNotOptimize(out);
+    engaged_ticks += (out.status.arms[0].engaged && out.status.arms[1].engaged) ? 1.0 : 0.0;
     ++k;
   }
   bs.counters["sizeof_Core_B"] = static_cast<double>(sizeof(core));
+  // Sanity: the fraction of ticks with both arms engaged (1 = the intended workload).
+  bs.counters["both_engaged"] = k > 0U ? engaged_ticks / static_cast<double>(k) : 0.0;
 }
 
 BENCHMARK(BM_Tick<double, robots::TiagoProfile>)->Name("BM_Tick/tiago/double");
