@@ -12,7 +12,9 @@
 // Requirements: Base of at most 32 bits and FracBits <= 30 (static_asserts below).
 
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <limits>
 
 #include "firmware/math/fixed_point.hpp"
 
@@ -130,34 +132,72 @@ constexpr std::int64_t atan2_q31(std::uint64_t uy, bool y_negative, std::uint64_
   return y_negative ? -a : a;
 }
 
-/// A Q31 value rounded (ties away from zero) to the Fixed format.
+/// A Q31 value rounded (ties away from zero) to the Fixed format, saturated (pi does not fit
+/// in Q1.30, for one).
 template <class T>
 constexpr T from_q31(std::int64_t v) noexcept {
   constexpr int kShift = 31 - T::kFracBits;
   const bool negative = v < 0;
-  const auto m = static_cast<std::uint64_t>(negative ? -v : v);
-  const auto r = static_cast<std::int64_t>(round_shift(m, kShift));
+  const auto m = round_shift(static_cast<std::uint64_t>(negative ? -v : v), kShift);
+  const auto r =
+      static_cast<std::int64_t>(m > static_cast<std::uint64_t>(T::kRawMax) ? T::kRawMax : m);
   return T::from_raw(static_cast<typename T::BaseType>(negative ? -r : r));
 }
 
-/// floor(sqrt(n)) and whether n - floor^2 exceeds floor (then sqrt(n) rounds up).
-constexpr std::uint64_t isqrt_rounded(std::uint64_t n) noexcept {
-  std::uint64_t rem = n;
-  std::uint64_t res = 0;
-  std::uint64_t bit = std::uint64_t{1} << 62;
-  while (bit > rem) {
-    bit >>= 2;
-  }
+/// round(sqrt(n)) by the digit-by-digit method in U, starting at the highest power of 4 <= n
+/// (found with countl_zero, a CLZ instruction on every target); n > 0.
+template <class U>
+constexpr U isqrt_digits(U n) noexcept {
+  U rem = n;
+  U res = 0;
+  U bit = static_cast<U>(U{1} << ((std::numeric_limits<U>::digits - 1 - std::countl_zero(n)) & ~1));
   while (bit != 0) {
     if (rem >= res + bit) {
-      rem -= res + bit;
-      res = (res >> 1) + bit;
+      rem = static_cast<U>(rem - (res + bit));
+      res = static_cast<U>((res >> 1) + bit);
     } else {
-      res >>= 1;
+      res = static_cast<U>(res >> 1);
     }
-    bit >>= 2;
+    bit = static_cast<U>(bit >> 2);
   }
   // rem = n - res^2; sqrt(n) >= res + 1/2 exactly when n >= res^2 + res + 1.
+  return rem > res ? static_cast<U>(res + 1) : res;
+}
+
+/// round(sqrt(n)), exact; 32-bit arithmetic when n fits (Q16.16 arguments below 1), so the
+/// common case is cheap on 32-bit cores.
+constexpr std::uint64_t isqrt_rounded(std::uint64_t n) noexcept {
+  if (n == 0) {
+    return 0;
+  }
+  if (n <= 0xFFFFFFFFULL) {
+    return isqrt_digits<std::uint32_t>(static_cast<std::uint32_t>(n));
+  }
+  return isqrt_digits<std::uint64_t>(n);
+}
+
+/// round(sqrt(m 4^k)) in 32-bit arithmetic: the digit-by-digit method over m's bit pairs,
+/// then k more pairs of zeros. Needs the root below 2^30 (rem <= 2 res keeps 4 rem + 3 in
+/// 32 bits at every step); Q16.16's sqrt stays below 2^24, acos/asin's at 2^29.
+constexpr std::uint32_t isqrt_scaled32(std::uint32_t m, int k) noexcept {
+  std::uint32_t res = 0;
+  std::uint32_t rem = 0;
+  const auto step = [&res, &rem](std::uint32_t digit) {
+    rem = (rem << 2) | digit;
+    const std::uint32_t trial = (res << 2) | 1U;
+    if (rem >= trial) {
+      rem -= trial;
+      res = (res << 1) | 1U;
+    } else {
+      res <<= 1;
+    }
+  };
+  for (int i = (32 - std::countl_zero(m) + 1) / 2; i-- > 0;) {
+    step((m >> (2 * i)) & 3U);
+  }
+  for (int i = 0; i < k; ++i) {
+    step(0U);
+  }
   return rem > res ? res + 1 : res;
 }
 
@@ -168,13 +208,24 @@ constexpr void check_format() noexcept {
   static_assert(F <= 30, "fixed_math supports FracBits <= 30");
 }
 
-/// The unit circle's y for x = raw / 2^F clamped to [-1, 1]: sqrt(1 - x^2) in Q30, exact
-/// product then a rounded integer square root.
+/// The fraction bits of the acos/asin kernel's inputs: Q29 with 32-bit square roots when the
+/// format allows it (F <= 16), else Q30 with 64-bit ones.
 template <int F>
-constexpr std::uint64_t unit_complement_q30(std::int64_t raw) noexcept {
+inline constexpr int kUnitQ = F <= 16 ? 29 : 30;
+
+/// The unit circle's y for x = raw / 2^F clamped to [-1, 1]: sqrt(1 - x^2) in Q(kUnitQ), from
+/// the exact product (1 - x)(1 + x) and a rounded integer square root.
+template <int F>
+constexpr std::uint64_t unit_complement(std::int64_t raw) noexcept {
   const std::int64_t one = std::int64_t{1} << F;
   const auto p = static_cast<std::uint64_t>((one - raw) * (one + raw));  // (1-x)(1+x) 2^2F
-  return isqrt_rounded(p << (60 - 2 * F));
+  if constexpr (F <= 16) {
+    // sqrt(p 4^(29-F)); p <= 2^32, and p = 2^32 only at x = 0, where p = 2^30 4^1.
+    return p > 0xFFFFFFFFULL ? isqrt_scaled32(static_cast<std::uint32_t>(p >> 2), 30 - F)
+                             : isqrt_scaled32(static_cast<std::uint32_t>(p), 29 - F);
+  } else {
+    return isqrt_rounded(p << (60 - 2 * F));
+  }
 }
 
 }  // namespace fixed_detail
@@ -187,8 +238,17 @@ constexpr Fixed<F, B, I> sqrt(Fixed<F, B, I> x) noexcept {
   if (x.raw() <= 0) {
     return Fixed<F, B, I>();
   }
-  const auto n = static_cast<std::uint64_t>(x.raw()) << F;  // sqrt(raw 2^F) = sqrt(x) 2^F
-  return Fixed<F, B, I>::from_raw(static_cast<B>(fixed_detail::isqrt_rounded(n)));
+  // sqrt(x) 2^F = sqrt(raw 2^F): with F even that is raw followed by F/2 pairs of zero bits
+  // (with F odd, 2 raw and (F - 1)/2 pairs), all in 32-bit arithmetic while the root allows.
+  const auto raw = static_cast<std::uint32_t>(x.raw());
+  if constexpr (F <= 26) {
+    const std::uint32_t root = (F % 2 == 0) ? fixed_detail::isqrt_scaled32(raw, F / 2)
+                                            : fixed_detail::isqrt_scaled32(raw << 1, F / 2);
+    return Fixed<F, B, I>::from_raw(static_cast<B>(root));
+  } else {
+    const auto n = static_cast<std::uint64_t>(raw) << F;
+    return Fixed<F, B, I>::from_raw(static_cast<B>(fixed_detail::isqrt_rounded(n)));
+  }
 }
 
 /// sine of x [rad], any x in the range (exact modular reduction of the raw value).
@@ -229,9 +289,9 @@ constexpr Fixed<F, B, I> acos(Fixed<F, B, I> x) noexcept {
   fixed_detail::check_format<F, B>();
   constexpr std::int64_t kOne = std::int64_t{1} << F;
   const std::int64_t r = x.raw() > kOne ? kOne : (x.raw() < -kOne ? -kOne : x.raw());
-  const auto ux = static_cast<std::uint64_t>(r < 0 ? -r : r) << (30 - F);
+  const auto ux = static_cast<std::uint64_t>(r < 0 ? -r : r) << (fixed_detail::kUnitQ<F> - F);
   return fixed_detail::from_q31<Fixed<F, B, I>>(
-      fixed_detail::atan2_q31(fixed_detail::unit_complement_q30<F>(r), false, ux, r < 0));
+      fixed_detail::atan2_q31(fixed_detail::unit_complement<F>(r), false, ux, r < 0));
 }
 
 /// arcsine [rad] in [-pi/2, pi/2]; the argument is clamped to [-1, 1] (no NaN).
@@ -240,9 +300,9 @@ constexpr Fixed<F, B, I> asin(Fixed<F, B, I> x) noexcept {
   fixed_detail::check_format<F, B>();
   constexpr std::int64_t kOne = std::int64_t{1} << F;
   const std::int64_t r = x.raw() > kOne ? kOne : (x.raw() < -kOne ? -kOne : x.raw());
-  const auto uy = static_cast<std::uint64_t>(r < 0 ? -r : r) << (30 - F);
+  const auto uy = static_cast<std::uint64_t>(r < 0 ? -r : r) << (fixed_detail::kUnitQ<F> - F);
   return fixed_detail::from_q31<Fixed<F, B, I>>(
-      fixed_detail::atan2_q31(uy, r < 0, fixed_detail::unit_complement_q30<F>(r), false));
+      fixed_detail::atan2_q31(uy, r < 0, fixed_detail::unit_complement<F>(r), false));
 }
 
 /// a wrapped to [-pi, pi) [rad] for any a in the range: values already inside are returned

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -214,6 +215,12 @@ TEST(FixedFormats, OtherFormatsWork_Q8_24AndInt16Base) {
   EXPECT_EQ((H(1.5) * H(2.25)).raw(), static_cast<std::int16_t>(864));
   EXPECT_EQ((H(100) + H(100)).raw(), H::kRawMax);
   EXPECT_EQ((H(1) / H(3)).raw(), static_cast<std::int16_t>(85));
+  // The functions serve every format up to 30 fraction bits, saturating what does not fit.
+  using Q1 = Fixed<30>;  // range +-2: acos(-1) = pi saturates
+  EXPECT_EQ(acos(Q1(-1)).raw(), Q1::kRawMax);
+  EXPECT_NEAR(static_cast<double>(sin(Q8(1.0))), std::sin(1.0), 1.0 / (1 << 24));
+  EXPECT_NEAR(static_cast<double>(sqrt(Q8(2.0))), std::sqrt(2.0), 0.5 / (1 << 24));
+  EXPECT_NEAR(static_cast<double>(acos(H(0.5))), std::acos(0.5), 0.5 / (1 << 8));
 }
 
 }  // namespace
