@@ -66,6 +66,17 @@ inline TargetFn hand_here(std::size_t side) {
   };
 }
 
+/// The hand's position when first asked for, moved by `offset` [m]: "lift the hand away".
+inline TargetFn hand_offset_once(std::size_t side, Vec3 offset) {
+  auto fixed = std::make_shared<std::optional<Vec3>>();
+  return [fixed, side, offset](const Observation& obs) {
+    if (!fixed->has_value()) {
+      *fixed = Vec3(obs.plant->gripper_pose(side).translation + offset);
+    }
+    return fixed->value();
+  };
+}
+
 /// A point given in the base frame (x forward, y left) at a world height `z_m`: where a
 /// person tucks a hand in while driving.
 inline TargetFn in_base(double x_m, double y_m, double z_m) {
@@ -124,7 +135,7 @@ inline void place(Plan& plan, std::size_t side, const std::string& name, Vec3 ce
   open.push_back(grip(side, false));
   plan.push_back(std::move(open));
   Phase away;
-  away.push_back(reach(side, from_object_once(name, Vec3(0, 0, 0.12)), true));
+  away.push_back(reach(side, hand_offset_once(side, Vec3(0, 0, 0.10)), true));
   plan.push_back(std::move(away));
 }
 

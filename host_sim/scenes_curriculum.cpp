@@ -68,7 +68,7 @@ Scene unimanual_rotation() {
     // Turn the cup over about the forward axis, the hand held where it is.
     p.push_back(
         phase(rotate_hand(kR, Vec3(1, 0, 0), -2.4, 0.8, hand_here(kR), [](const Observation& o) {
-          return tilt_rad(*o.objects->find("cup_a")) > 1.75;
+          return tilt_rad(*o.objects->find("cup_a")) > 1.6;
         })));
     place(p, kR, "cup_a", Vec3(0.62, -0.40, kTable_m + 0.10 + 0.06), 0.06);
     p.push_back(phase(pause_arm(kR)));

@@ -41,8 +41,8 @@ void place_both(Plan& p, const std::string& left_obj, Vec3 left_at, const std::s
   p.push_back(phase(reach(kL, carry_to(kL, left_obj, left_at), true),
                     reach(kR, carry_to(kR, right_obj, right_at), true)));
   p.push_back(phase(grip(kL, false), grip(kR, false)));
-  p.push_back(phase(reach(kL, from_object_once(left_obj, Vec3(0, 0, 0.12)), true),
-                    reach(kR, from_object_once(right_obj, Vec3(0, 0, 0.12)), true)));
+  p.push_back(phase(reach(kL, hand_offset_once(kL, Vec3(0, 0, 0.10)), true),
+                    reach(kR, hand_offset_once(kR, Vec3(0, 0, 0.10)), true)));
 }
 
 /// Both hands tucked in front of the body at world height z while driving.
@@ -166,11 +166,11 @@ Scene hydration() {
     p.push_back(
         phase(look_at(object_point("mug")), reach(kR, pour_over(kR, "bottle", "mug", 0.10))));
     p.push_back(phase(
-        rotate_hand(kR, Vec3(1, 0, 0), -2.0, 0.5, pour_over(kR, "bottle", "mug", 0.05),
+        rotate_hand(kR, Vec3(1, 0, 0), -2.2, 0.5, pour_over(kR, "bottle", "mug", 0.05),
                     [](const Observation& o) { return o.objects->find("bottle")->blocks == 0; })));
     p.push_back(
         phase(rotate_hand(kR, Vec3(1, 0, 0), 2.0, 0.6, hand_here(kR), [](const Observation& o) {
-          return tilt_rad(*o.objects->find("bottle")) < 0.1;
+          return tilt_rad(*o.objects->find("bottle")) < 0.25;
         })));
     place(p, kR, "bottle", Vec3(0.58, -0.38, 0.6 + 0.08 + 0.02), 0.08);
     p.push_back(phase(pause_arm(kR)));
@@ -188,10 +188,10 @@ Scene laundry() {
   SceneLayout& l = s.layout;
   l.room = {{1.0, 0.5}, {2.2, 2.0}};
   l.furniture.push_back(table("sofa_table", 0.75, 0.0, 0.3, 0.6, 0.5));
-  l.furniture.push_back(table("table_high", 2.0, 1.85, 0.4, 0.3, 0.75));
+  l.furniture.push_back(table("table_high", 2.0, 1.8, 0.4, 0.3, 0.65));
   l.torso_lift_m = 0.1;
   l.objects.push_back(item("shirt", 0.58, -0.40, 0.5, 0.04, 0.02));
-  l.objects.push_back(item("sock", 0.55, -0.27, 0.5, 0.03, 0.015));
+  l.objects.push_back(item("sock", 0.52, -0.30, 0.5, 0.03, 0.015));
   l.objects.push_back(item("towel", 0.58, 0.28, 0.5, 0.04, 0.02));
   ObjectSpec basket = item("basket", 0.62, -0.06, 0.5, 0.12, 0.08, ObjectKind::kBasket);
   basket.handles_m = {{0.0, 0.0}};

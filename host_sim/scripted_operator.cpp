@@ -270,8 +270,9 @@ class RotateAction final : public Action {
       turned_ += step;
     }
     // Done when turned all the way; the hold is best effort (the IK may not reach both).
+    // With an `until`, the hand then stays turned and waits for it (checked above).
     (void)err;
-    return turned_ >= std::abs(angle_) - 1e-9;
+    return !until_ && turned_ >= std::abs(angle_) - 1e-9;
   }
   std::string describe() const override {
     return std::string("turn ") + (side_ == 0 ? "left" : "right") + " hand " +

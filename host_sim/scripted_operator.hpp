@@ -46,7 +46,7 @@ struct OperatorStyle {
   double fine_speed_mps = 0.08;       ///< near an object [m/s]
   double reach_tolerance_m = 0.015;   ///< a hand is "there" within this [m]
   double drive_tolerance_m = 0.03;    ///< base position tolerance [m]
-  double drive_tolerance_rad = 0.04;  ///< base yaw tolerance [rad]
+  double drive_tolerance_rad = 0.02;  ///< base yaw tolerance [rad]
   double action_timeout_s = 30.0;     ///< give up on an action after this [s]
 };
 
