@@ -251,11 +251,14 @@ class Core {
   /// Controller speed [m/s] in the robot frame, from consecutive new samples (a repeated
   /// sample carries no motion information, so the last speed is kept until the next one).
   void hand_speeds(const MappedInput<S>& m, bool new_sample, std::array<S, 2>& out) noexcept {
-    ++ticks_since_speed_sample_;
+    if (ticks_since_speed_sample_ <= kTimeoutTicks) {
+      ++ticks_since_speed_sample_;
+    }
     if (new_sample) {
       for (std::size_t i = 0; i < 2; ++i) {
         const MappedPose<S>& p = m.hands[i].pose;
-        if (p.usable() && speed_ref_valid_[i]) {
+        // After a gap longer than the timeout the motion between samples is no speed.
+        if (p.usable() && speed_ref_valid_[i] && ticks_since_speed_sample_ <= kTimeoutTicks) {
           const S dt =
               math::from_double<S>(kPeriodS) * S(static_cast<int>(ticks_since_speed_sample_));
           hand_speed_[i] = math::norm(math::Vec3<S>(p.pose.translation - speed_ref_[i])) / dt;

@@ -50,7 +50,12 @@ class MiniMapBuilder {
     const S si = math::sin(scan.angle_increment_rad);
     S nearest = S(0);
     bool any = false;
-    const std::size_t n = scan.count < hal::kMaxScanRays ? scan.count : hal::kMaxScanRays;
+    // A scan whose geometry is not finite cannot be placed: show nothing rather than guess.
+    const bool geometry_ok = math::isfinite(scan.angle_min_rad) &&
+                             math::isfinite(scan.angle_increment_rad) &&
+                             math::isfinite(scan.range_max_m);
+    const std::size_t n =
+        !geometry_ok ? 0U : (scan.count < hal::kMaxScanRays ? scan.count : hal::kMaxScanRays);
     for (std::size_t i = 0; i < n; ++i) {
       const S r = scan.ranges_m[i];
       if (math::isfinite(r) && S(0) < r && r < scan.range_max_m) {
@@ -82,7 +87,7 @@ class MiniMapBuilder {
       }
     }
     // No return at all: report the scan's range as the distance (nothing in sight).
-    const S d = any ? nearest - footprint_ : scan.range_max_m;
+    const S d = any ? nearest - footprint_ : (geometry_ok ? scan.range_max_m : S(0));
     map_.min_distance_m = math::max(d, S(0));
     map_.proximity = map_.min_distance_m < red_       ? hal::Proximity::kRed
                      : map_.min_distance_m < caution_ ? hal::Proximity::kCaution

@@ -99,7 +99,8 @@ long violations_in(long ticks, unsigned seed) {
       loop.state.scan.ranges_m[static_cast<std::size_t>(k % 360)] =
           (k % 3 == 0) ? std::numeric_limits<double>::quiet_NaN()
                        : 0.05 * static_cast<double>(k % 40);
-      loop.state.scan.angle_increment_rad = 0.0174;
+      loop.state.scan.angle_increment_rad =
+          (k % 5 == 0) ? std::numeric_limits<double>::quiet_NaN() : 0.0174;
     }
     --loop.in.sequence;  // Loop::tick adds one
     const hal::Command<double> c = loop.tick().command;
