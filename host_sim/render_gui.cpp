@@ -36,6 +36,7 @@ void arm_panel(cairo_t* cr, double x, double y, const char* name, const hal::Arm
   rounded(cr, x, y, 220, 92, 10);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
   cairo_fill(cr);
+  cairo_set_source_rgb(cr, 1, 1, 1);
   text(cr, x + 12, y + 24, name, 15, true);
   rounded(cr, x + 110, y + 8, 98, 24, 6);
   if (a.homing) {
@@ -51,6 +52,7 @@ void arm_panel(cairo_t* cr, double x, double y, const char* name, const hal::Arm
   char line[64];
   std::snprintf(line, sizeof line, "gripper %s   reach %.2f m",
                 a.gripper_closed ? "closed" : "open", a.extension_m);
+  cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
   text(cr, x + 12, y + 52, line, 13);
   if (a.extension_warning) {
     cairo_set_source_rgb(cr, 1.0, 0.6, 0.1);

@@ -29,6 +29,7 @@ RobotPlant::RobotPlant(const robots::RobotSpec& spec, const SceneLayout& layout,
     : spec_(spec),
       chains_{kinematics::ChainKinematics<double, 7>(spec.arms[0]),
               kinematics::ChainKinematics<double, 7>(spec.arms[1])},
+      lift_origin_(math::pose_from_origin<double>(spec.torso.lift_origin)),
       world_(layout, base_limits(spec)),
       lidar_(lidar) {
   q_ = spec.home_q_rad;
@@ -36,6 +37,7 @@ RobotPlant::RobotPlant(const robots::RobotSpec& spec, const SceneLayout& layout,
                 ? std::clamp(layout.torso_lift_m, spec.torso.lift_min_m, spec.torso.lift_max_m)
                 : spec.torso.lift_min_m;
   opening_m_ = {spec.gripper.max_opening_m, spec.gripper.max_opening_m};
+  update_poses();
   for (std::size_t s = 0; s < 2; ++s) {
     last_gripper_pos_[s] = gripper_pose(s).translation;
   }
@@ -64,6 +66,7 @@ void RobotPlant::step(const hal::Command<double>& cmd, double dt_s, double t_s) 
   const double vy = spec_.base.holonomic ? cmd.base.vy_mps : 0.0;
   world_.step(cmd.base.vx_mps, vy, cmd.base.wz_radps, dt_s);
   lidar_.update(world_, t_s);
+  update_poses();
   for (std::size_t s = 0; s < 2; ++s) {
     // Speed as pushing sees it: filtered over ~30 ms, so that the per-tick steps of joints
     // following a 90 Hz rig do not read as fast jabs.
@@ -96,14 +99,13 @@ Pose3 RobotPlant::base_pose() const {
   return p;
 }
 
-Pose3 RobotPlant::torso_pose() const {
-  Pose3 lift = math::pose_from_origin<double>(spec_.torso.lift_origin);
+void RobotPlant::update_poses() {
+  Pose3 lift = lift_origin_;
   lift.translation.z() += lift_m_;
-  return base_pose() * lift;
-}
-
-Pose3 RobotPlant::gripper_pose(std::size_t side) const {
-  return torso_pose() * chains_[side].fk(q_[side]);
+  torso_ = base_pose() * lift;
+  for (std::size_t s = 0; s < 2; ++s) {
+    gripper_[s] = torso_ * chains_[s].fk(q_[s]);
+  }
 }
 
 }  // namespace teleop::host_sim

@@ -28,10 +28,11 @@ class RobotPlant {
   /// What the robot's sensors report (joints, torso, head, odometry, latest scan).
   hal::RobotState<double> state() const;
 
-  /// Grasping point of arm `side` (robots::kLeft / kRight) in the world frame.
-  Pose3 gripper_pose(std::size_t side) const;
+  /// Grasping point of arm `side` (robots::kLeft / kRight) in the world frame (computed
+  /// once per step: the objects and the operator ask for it many times a tick).
+  const Pose3& gripper_pose(std::size_t side) const noexcept { return gripper_[side]; }
   /// Torso link (arm mount frame parent) in the world frame.
-  Pose3 torso_pose() const;
+  const Pose3& torso_pose() const noexcept { return torso_; }
   /// The base as a 3D pose in the world (z = 0).
   Pose3 base_pose() const;
   /// Gripper speed [m/s] over the last step, world frame.
@@ -44,16 +45,27 @@ class RobotPlant {
   const Lidar& lidar() const noexcept { return lidar_; }
   const robots::RobotSpec& spec() const noexcept { return spec_; }
   const std::array<double, 7>& arm_q(std::size_t side) const noexcept { return q_[side]; }
-  void set_arm_q(std::size_t side, const std::array<double, 7>& q) { q_[side] = q; }
+  void set_arm_q(std::size_t side, const std::array<double, 7>& q) {
+    q_[side] = q;
+    update_poses();
+  }
   double torso_lift_m() const noexcept { return lift_m_; }
   /// Measured head pan and tilt [rad].
   const std::array<double, 2>& head_pan_tilt() const noexcept { return head_; }
-  void set_torso_lift(double lift_m) { lift_m_ = lift_m; }
+  void set_torso_lift(double lift_m) {
+    lift_m_ = lift_m;
+    update_poses();
+  }
+  /// Recomputes the cached torso and gripper poses (after moving the base by hand).
+  void update_poses();
   double gripper_opening_m(std::size_t side) const noexcept { return opening_m_[side]; }
 
  private:
   const robots::RobotSpec& spec_;
   std::array<kinematics::ChainKinematics<double, 7>, 2> chains_;
+  Pose3 lift_origin_;
+  Pose3 torso_;
+  std::array<Pose3, 2> gripper_;
   PhysicsWorld world_;
   Lidar lidar_;
   std::array<std::array<double, 7>, 2> q_{};
