@@ -33,15 +33,16 @@ namespace teleop::kinematics {
 /// (1 + 2 local_steps + bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
 /// (golden_steps + 2) branch evaluations, then dls_iterations DLS steps.
 struct TiagoIkConfig {
-  int scan_intervals = 128;          ///< q1's soft range is sampled in this many steps (2^k)
-  int local_steps = 8;               ///< warm: q1 steps tried each side of q_prev[0]
-  double local_step_rad = 0.015;     ///< warm: their size [rad]
-  int bisection_steps = 10;          ///< moving a found q1 back toward q_prev[0]
-  int golden_steps = 18;             ///< per refined (branch, sample) pair
-  int golden_candidates = 16;        ///< how many pairs are refined when no sample is feasible
-  int dls_iterations = 30;           ///< nearest-pose refinement when nothing is feasible
-  double warm_jump_rad = 0.35;       ///< the warm answer is taken if no joint moves more [rad]
-  double inset_rad = 1e-3;           ///< margin kept from the limit a search stops at [rad]
+  int scan_intervals = 128;       ///< q1's soft range is sampled in this many steps (2^k)
+  int local_steps = 8;            ///< warm: q1 steps tried each side of q_prev[0]
+  double local_step_rad = 0.015;  ///< warm: their size [rad]
+  int bisection_steps = 10;       ///< moving a found q1 back toward q_prev[0]
+  int golden_steps = 18;          ///< per refined (branch, sample) pair
+  int golden_candidates = 16;     ///< how many pairs are refined when no sample is feasible
+  int dls_iterations = 30;        ///< nearest-pose refinement when nothing is feasible
+  double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]
+  double limit_band_rad =
+      0.005;  ///< warm: q1 moves when the score (limit margin, reach) falls below this
   double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
 };
 
@@ -69,7 +70,7 @@ class TiagoArmIk {
     config_.scan_intervals = config_.scan_intervals > kMaxGrid ? kMaxGrid : config_.scan_intervals;
     range_ = geo_.hi[0] - geo_.lo[0];
     step_ = range_ / math::from_double<S>(config_.scan_intervals);
-    inset_ = math::from_double<S>(config_.inset_rad);
+    band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
   }
@@ -96,7 +97,7 @@ class TiagoArmIk {
     //    q1 so that paths through the wrist singularity pass near it instead of through it.)
     const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
     const bool tracking = max_step(warm.q, seed) <= warm_jump_;
-    if (warm.feasible() && tracking) {
+    if (warm.feasible() && tracking && !(warm.score() < band_)) {
       return finish(warm.q, goal);
     }
 
@@ -107,10 +108,18 @@ class TiagoArmIk {
     }
 
     // 2. Local: the same branch with q1 stepped outward from q_prev[0] (the target moved a
-    //    little and a limit or the reach boundary got in the way); the first feasible step is
-    //    pulled back toward q_prev[0], so q1 moves no more than it must.
+    //    little and a joint limit or the reach boundary came within `limit_band_rad` of
+    //    score); the first qualifying step is pulled back toward q_prev[0] by bisection,
+    //    keeping min(band, its score). Near a limit q1 so follows the band's edge
+    //    every tick instead of sticking and slipping (a stick-slip q1 made the other joints
+    //    alternate).
     if (tracking) {
       for (int k = 1; k <= config_.local_steps; ++k) {
+        // Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
+        // (taking the first side would let q1 zig-zag between the two band edges).
+        Candidate pulled{};
+        bool have = false;
+        S pulled_d = S(0);
         for (const S sign : {S(1), S(-1)}) {
           const S from = seed[0] + sign * local_step_ * math::from_double<S>(k - 1);
           const S q1 = seed[0] + sign * local_step_ * math::from_double<S>(k);
@@ -118,10 +127,23 @@ class TiagoArmIk {
             continue;
           }
           const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
-          if (c.feasible() && max_step(c.q, seed) <= warm_jump_) {
-            return finish(pull_toward(t, c, from, seed).q, goal);
+          if (c.feasible() && max_step(c.q, seed) <= warm_jump_ &&
+              (!(c.score() < band_) || !warm.feasible())) {
+            const Candidate p = pull_toward(t, c, from, seed);
+            const S d = tiago_ik_detail::distance2(p.q, seed);
+            if (!have || d < pulled_d) {
+              pulled = p;
+              pulled_d = d;
+              have = true;
+            }
           }
         }
+        if (have) {
+          return finish(pulled.q, goal);
+        }
+      }
+      if (warm.feasible()) {
+        return finish(warm.q, goal);  // inside the band, but no step does better
       }
     }
 
@@ -323,10 +345,10 @@ class TiagoArmIk {
   }
 
   /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
-  /// keeping a margin of min(inset, score / 2): q1 moves no further than it must.
+  /// keeping a score of min(limit band, its score): q1 moves no further than it must.
   Candidate pull_toward(const tiago_ik_detail::WristTarget<S>& t, const Candidate& feasible, S from,
                         const Joints& seed) const noexcept {
-    const S keep = math::min(inset_, feasible.score() / S(2));
+    const S keep = math::min(band_, feasible.score());
     Candidate best = feasible;
     S in = feasible.q[0];
     S out = from;
@@ -420,7 +442,7 @@ class TiagoArmIk {
   TiagoIkConfig config_;
   IkTolerance<S> tol_;
   S step_{};
-  S inset_{};
+  S band_{};
   S warm_jump_{};
   S local_step_{};
   S range_{};

@@ -159,16 +159,79 @@ TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenFloatLeftArm) {
 }
 
 TEST(TiagoIk, WarmSolve_ReturnsThePreviousJoints_WhenTargetIsTheirPose) {
+  // A still target at q_prev's own pose gives q_prev back, unless q_prev is within the 5 mrad
+  // band of a limit or the reach boundary (then q1 moves it out once: see the next test);
+  // either way a second solve from the answer returns the answer (no drift).
   const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
   std::mt19937_64 rng(99);
-  for (int n = 0; n < 1000; ++n) {
+  int same = 0;
+  const int count = 1000;
+  for (int n = 0; n < count; ++n) {
     const auto q = random_in_limits(ik.chain(), rng);
-    const auto r = ik.solve(ik.chain().fk(q), q);
-    ASSERT_EQ(r.status, IkStatus::kSolved);
+    const auto target = ik.chain().fk(q);
+    const auto a = ik.solve(target, q);
+    ASSERT_EQ(a.status, IkStatus::kSolved);
+    bool equal = true;
     for (std::size_t i = 0; i < 7; ++i) {
-      EXPECT_NEAR(r.q[i], q[i], 1e-7) << "joint " << i + 1 << " sample " << n;
+      equal = equal && std::abs(a.q[i] - q[i]) < 1e-7;
+    }
+    same += equal ? 1 : 0;
+    const auto b = ik.solve(target, a.q);
+    ASSERT_EQ(b.status, IkStatus::kSolved);
+    for (std::size_t i = 0; i < 7; ++i) {
+      EXPECT_NEAR(b.q[i], a.q[i], 1e-7) << "joint " << i + 1 << " sample " << n;
     }
   }
+  EXPECT_GT(same, count * 9 / 10);
+}
+
+TEST(TiagoIk, WarmSolve_MovesOutOfTheLimitBand_WhenTargetIsStill) {
+  // A still target whose joints sit inside the 5 mrad band of a limit: q1 moves the arm out
+  // of the band once (bounded by the local search), then the answer stays put.
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  auto q = kTiagoSpec.home_q_rad[kRight];
+  q[3] = ik.chain().upper(3) - 0.002;  // elbow 2 mrad from its limit
+  const auto target = ik.chain().fk(q);
+  const auto a = ik.solve(target, q);
+  ASSERT_EQ(a.status, IkStatus::kSolved);
+  EXPECT_GT(ik.chain().upper(3) - a.q[3], 0.002);
+  const auto b = ik.solve(target, a.q);
+  ASSERT_EQ(b.status, IkStatus::kSolved);
+  for (std::size_t i = 0; i < 7; ++i) {
+    EXPECT_NEAR(b.q[i], a.q[i], 1e-9) << "joint " << i + 1;
+  }
+}
+
+TEST(TiagoIk, RateLimitedFollower_GetsNoAlternatingAnswers) {
+  // The control loop feeds back its rate-limited command, not the IK answer. Along a steady
+  // 0.2 m/s, 0.4 rad/s target motion the answers must not zig-zag tick to tick.
+  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
+  const std::array<double, 7> vmax{1.95, 1.95, 2.35, 2.35, 1.95, 1.76, 1.76};
+  auto q = kTiagoSpec.home_q_rad[kRight];
+  const auto start = ik.chain().fk(q);
+  std::array<double, 7> prev_answer = q;
+  std::array<double, 7> prev_delta{};
+  int zigzags = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double s = std::min(k * 0.0004, 0.35);
+    math::Pose<double> target = start;
+    target.translation += Eigen::Vector3d(0.5, 0.3, -0.6).normalized() * s;
+    target.rotation = start.rotation * math::rot_z(std::min(k * 0.0008, 0.8));
+    const auto r = ik.solve(target, q);
+    ASSERT_EQ(r.status, IkStatus::kSolved) << "tick " << k;
+    for (std::size_t i = 0; i < 7; ++i) {
+      const double d = r.q[i] - prev_answer[i];
+      if (std::abs(d) > 0.01 && std::abs(prev_delta[i]) > 0.01 && d * prev_delta[i] < 0.0) {
+        ++zigzags;
+      }
+      prev_delta[i] = d;
+      const double step = vmax[i] * 0.002;  // 500 Hz
+      q[i] = std::clamp(q[i] + std::clamp(r.q[i] - q[i], -step, step), ik.chain().lower(i),
+                        ik.chain().upper(i));
+    }
+    prev_answer = r.q;
+  }
+  EXPECT_EQ(zigzags, 0);
 }
 
 /// Walks a target path with warm starts; checks every step is solved and continuous.
