@@ -227,9 +227,8 @@ class SrsCore {
           }
         }
       }
+      std::array<SideMemo, 4> memo{};  // shoulder +, shoulder -, wrist +, wrist -
       for (std::uint8_t combo = 0; combo < 4; ++combo) {
-        const S sigma_s = (combo & 1U) == 0 ? S(1) : S(-1);
-        const S sigma_w = (combo & 2U) == 0 ? S(1) : S(-1);
         const auto bit = static_cast<std::uint8_t>(1U << combo);
         UnitAngle psi = prev;
         bool found = (flags[prev_arc] & bit) != 0;
@@ -237,10 +236,7 @@ class SrsCore {
           found = nearest_feasible_end(prev, roots, n, flags, bit, psi);
         }
         if (found) {
-          // The elbow and middle joints alone bound the cost from below: a branch already
-          // that far from q_prev is dropped before its four atan2 calls.
-          consider(best, evaluate(e, S(0), sigma_s, sigma_w, q_prev, nullptr, &psi.s, &psi.c,
-                                  best.feasible ? &best.cost : nullptr));
+          consider(best, evaluate_memo(e, psi, combo, q_prev, memo, best));
         }
       }
     }
@@ -338,6 +334,75 @@ class SrsCore {
 
   static UnitAngle unit(S c, S s) noexcept {
     return UnitAngle{c, s, s >= S(0) ? S(1) - c : S(3) + c};
+  }
+
+  // One triple's angles at one psi, kept for the other sign combination that shares them
+  // (combinations landing on the same psi, often psi_prev, share a shoulder or a wrist).
+  struct SideMemo {
+    bool valid = false;
+    S c = S(0);
+    S s = S(0);
+    std::array<S, 3> t{};
+  };
+
+  // evaluate() for best_in_intervals: memoised sides, and the elbow plus the two middle
+  // joints as a lower bound on the cost that drops a branch before its atan2 calls.
+  SrsCandidate<S> evaluate_memo(const ElbowBranch<S>& e, const UnitAngle& psi, std::uint8_t combo,
+                                const Joints& q_prev, std::array<SideMemo, 4>& memo,
+                                const SrsCandidate<S>& best) const noexcept {
+    const std::size_t is = (combo & 1U) == 0 ? 0 : 1;
+    const std::size_t iw = (combo & 2U) == 0 ? 2 : 3;
+    const S sigma_s = is == 0 ? S(1) : S(-1);
+    const S sigma_w = iw == 2 ? S(1) : S(-1);
+    SideMemo& ms = memo[is];
+    SideMemo& mw = memo[iw];
+    const bool have_s = ms.valid && ms.c == psi.c && ms.s == psi.s;
+    const bool have_w = mw.valid && mw.c == psi.c && mw.s == psi.s;
+    TripleForms<S> ps{};
+    TripleForms<S> pw{};
+    S mid_s = have_s ? ms.t[1] : S(0);
+    S mid_w = have_w ? mw.t[1] : S(0);
+    if (!have_s) {
+      ps = at(e.shoulder_forms, psi.s, psi.c);
+      mid_s = shoulder_.middle_angle(ps, sigma_s, q_prev[1]);
+    }
+    if (!have_w) {
+      pw = at(e.wrist_forms, psi.s, psi.c);
+      mid_w = wrist_.middle_angle(pw, sigma_w, q_prev[5]);
+    }
+    SrsCandidate<S> c;
+    if (best.feasible && !(math::square(math::clamp(mid_s, lower_[1], upper_[1]) - q_prev[1]) +
+                               math::square(e.q4 - q_prev[3]) +
+                               math::square(math::clamp(mid_w, lower_[5], upper_[5]) - q_prev[5]) <
+                           best.cost)) {
+      return c;
+    }
+    if (!have_s) {
+      ms.t = shoulder_.angles(e.shoulder.at(psi.s, psi.c), ps, sigma_s,
+                              {q_prev[0], q_prev[1], q_prev[2]}, mid_s);
+      ms.c = psi.c;
+      ms.s = psi.s;
+      ms.valid = true;
+    }
+    if (!have_w) {
+      mw.t = wrist_.angles(e.wrist.at(psi.s, psi.c), pw, sigma_w, {q_prev[4], q_prev[5], q_prev[6]},
+                           mid_w);
+      mw.c = psi.c;
+      mw.s = psi.s;
+      mw.valid = true;
+    }
+    c.q = {ms.t[0], ms.t[1], ms.t[2], e.q4, mw.t[0], mw.t[1], mw.t[2]};
+    c.position_exact = e.exact;
+    c.feasible = e.exact;
+    const S slack = math::from_double<S>(1e2 * math::ScalarTraits<S>::kEpsilon);
+    for (std::size_t i = 0; i < 7; ++i) {
+      if (c.q[i] < lower_[i] - slack || upper_[i] + slack < c.q[i]) {
+        c.feasible = false;
+      }
+      c.q[i] = math::clamp(c.q[i], lower_[i], upper_[i]);
+      c.cost += math::square(c.q[i] - q_prev[i]);
+    }
+    return c;
   }
 
   // One triple's limit crossings, sorted, and on each arc (from root k to root k + 1) which
