@@ -78,16 +78,36 @@ TEST(TiagoProfile, Arms_AreMirrorImagesAtEqualJoints) {
   }
 }
 
+/// Distance between two lines p_a + s h_a and p_b + t h_b (unit h) [m].
+double line_distance(const Eigen::Vector3d& pa, const Eigen::Vector3d& ha,
+                     const Eigen::Vector3d& pb, const Eigen::Vector3d& hb) {
+  const Eigen::Vector3d n = ha.cross(hb);
+  if (n.norm() < 1e-12) {
+    return (pb - pa).cross(ha).norm();
+  }
+  return std::abs((pb - pa).dot(n)) / n.norm();
+}
+
 TEST(TiagoProfile, Geometry_MatchesTheDescription) {
-  const TiagoArmIk<double> ik(kTiagoSpec.arms[kRight]);
-  std::array<math::Pose<double>, 8> f{};
-  ik.chain().frames({}, f);
-  // Shoulder (2 x 3) to elbow axis 0.3121 m, elbow axis to wrist centre 0.3126 m (ROBOTS.md).
-  EXPECT_NEAR(f[4].translation.x() - f[3].translation.x(), -0.027, 1e-12);
-  EXPECT_NEAR((f[7].translation - f[5].translation).norm(), 0.206575, 1e-12);
-  EXPECT_NEAR(ik.chain().lower(0), -67.5 * kDeg + 0.07, 1e-12);
-  EXPECT_NEAR(ik.chain().upper(2), 225.0 * kDeg - 0.07, 1e-12);
-  EXPECT_NEAR(ik.chain().upper(5), 81.0 * kDeg - 0.02, 1e-12);
+  // ROBOTS.md, geometry at q = 0: axis 1 to axis 2 0.125 m; axes 2-3 and 5-6-7 intersect;
+  // shoulder point to elbow axis 0.3121 m, elbow axis to wrist centre 0.3126 m; wrist
+  // centre to grasping point 0.206575 m (docs/robots.md).
+  for (const std::size_t side : {kLeft, kRight}) {
+    const ChainKinematics<double, 7> chain(kTiagoSpec.arms[side]);
+    const auto g = tiago_ik_detail::make_geometry(chain);
+    EXPECT_NEAR(line_distance(g.p[0], g.h[0], g.p[1], g.h[1]), 0.125, 1e-12);
+    EXPECT_LT(line_distance(g.p[1], g.h[1], g.p[2], g.h[2]), 1e-12);
+    EXPECT_LT(line_distance(g.p[4], g.h[4], g.p[5], g.h[5]), 1e-12);
+    EXPECT_LT((g.wrist - g.p[6]).cross(g.h[6]).norm(), 1e-12);  // axis 7 through w too
+    EXPECT_NEAR(line_distance(g.p[2], g.h[2], g.p[3], g.h[3]), 0.02, 1e-12);
+    EXPECT_NEAR(line_distance(g.p[3], g.h[3], g.p[4], g.h[4]), 0.02, 1e-12);
+    EXPECT_NEAR((g.shoulder - g.p[3]).cross(g.h[3]).norm(), 0.3121, 5e-4);
+    EXPECT_NEAR((g.wrist - g.p[3]).cross(g.h[3]).norm(), 0.3126, 5e-4);
+    EXPECT_NEAR(g.tool_from_wrist.norm(), 0.206575, 1e-12);
+    EXPECT_NEAR(chain.lower(0), -67.5 * kDeg + 0.07, 1e-12);
+    EXPECT_NEAR(chain.upper(2), 225.0 * kDeg - 0.07, 1e-12);
+    EXPECT_NEAR(chain.upper(5), 81.0 * kDeg - 0.02, 1e-12);
+  }
 }
 
 TEST(TiagoProfile, HomePose_IsWellInsideTheSoftLimits) {
