@@ -1,0 +1,1 @@
+teleop_add_bench(bench_host_sim SOURCES bench_host_sim.cpp LIBS teleop_host_sim)

@@ -1,0 +1,19 @@
+# host_sim: the plant, the object rules, the CLI and CSV parsing (fast), then every scene with
+# every scripted operator and the determinism of the logs (slower, one test per run so that
+# ctest spreads them over the cores).
+teleop_add_test(test_host_sim SOURCES
+  world_test.cpp
+  objects_test.cpp
+  cli_test.cpp
+  csv_operator_test.cpp
+  LIBS teleop_host_sim)
+teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
+  scenes_test.cpp
+  determinism_test.cpp
+  LIBS teleop_host_sim)
+
+# The real executable on a bad argument: one line on stderr, exit code 2.
+add_test(NAME host_sim_exe_bad_argument COMMAND host_sim --no-such-flag)
+set_tests_properties(host_sim_exe_bad_argument PROPERTIES WILL_FAIL TRUE)
+add_test(NAME host_sim_exe_help COMMAND host_sim --help)
+set_tests_properties(host_sim_exe_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: host_sim")

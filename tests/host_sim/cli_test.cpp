@@ -1,0 +1,157 @@
+// The command line: every bad-argument path is a one-line error and exit code 2; --help and
+// --list work; a run writes its four outputs.
+#include "host_sim/cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "host_sim/app.hpp"
+#include "host_sim/csv_operator.hpp"
+#include "host_sim/scene.hpp"
+
+namespace teleop::host_sim {
+namespace {
+
+struct AppRun {
+  int code;
+  std::string out, err;
+};
+
+AppRun run(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = run_app(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+void expect_bad(const std::vector<std::string>& args, const std::string& fragment) {
+  const AppRun r = run(args);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+}
+
+TEST(Cli, DefaultsParse_WhenNoArguments) {
+  const CliParse p = parse_cli({});
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.options.op, "sequential");
+  EXPECT_EQ(p.options.profile, "tiago");
+  EXPECT_EQ(p.options.out_dir, "host_sim_out");
+  EXPECT_EQ(p.options.seed, 1U);
+}
+
+TEST(Cli, EveryFlagParses_WhenValid) {
+  const CliParse p = parse_cli({"--scene", "hydration", "--operator", "coordinated", "--seconds",
+                                "12.5", "--seed", "42", "--out", "x", "--profile", "g1"});
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_EQ(p.options.scene, "hydration");
+  EXPECT_EQ(p.options.op, "coordinated");
+  EXPECT_DOUBLE_EQ(p.options.seconds, 12.5);
+  EXPECT_EQ(p.options.seed, 42U);
+  EXPECT_EQ(p.options.out_dir, "x");
+  EXPECT_EQ(p.options.profile, "g1");
+}
+
+TEST(Cli, Exit2_WhenUnknownFlag) {
+  expect_bad({"--frobnicate"}, "unknown argument");
+}
+TEST(Cli, Exit2_WhenValueMissing) {
+  expect_bad({"--scene"}, "needs a value");
+}
+TEST(Cli, Exit2_WhenValueEmpty) {
+  expect_bad({"--out", ""}, "needs a value");
+}
+TEST(Cli, Exit2_WhenUnknownScene) {
+  expect_bad({"--scene", "kitchen"}, "unknown scene");
+}
+TEST(Cli, Exit2_WhenUnknownOperator) {
+  expect_bad({"--operator", "lazy"}, "unknown operator");
+}
+TEST(Cli, Exit2_WhenUnknownProfile) {
+  expect_bad({"--profile", "pr2"}, "unknown profile");
+}
+TEST(Cli, Exit2_WhenSecondsNotANumber) {
+  expect_bad({"--seconds", "ten"}, "--seconds");
+}
+TEST(Cli, Exit2_WhenSecondsNegative) {
+  expect_bad({"--seconds", "-3"}, "--seconds");
+}
+TEST(Cli, Exit2_WhenSecondsZero) {
+  expect_bad({"--seconds", "0"}, "--seconds");
+}
+TEST(Cli, Exit2_WhenSecondsNaN) {
+  expect_bad({"--seconds", "nan"}, "--seconds");
+}
+TEST(Cli, Exit2_WhenSecondsTrailingJunk) {
+  expect_bad({"--seconds", "5s"}, "--seconds");
+}
+TEST(Cli, Exit2_WhenSeedNegative) {
+  expect_bad({"--seed", "-1"}, "--seed");
+}
+TEST(Cli, Exit2_WhenSeedFractional) {
+  expect_bad({"--seed", "1.5"}, "--seed");
+}
+TEST(Cli, Exit2_WhenSeedTooLarge) {
+  expect_bad({"--seed", "4294967296"}, "--seed");
+}
+
+TEST(Cli, Exit2_WhenOperatorFileMissing) {
+  expect_bad({"--operator", "/nonexistent/rec.csv"}, "cannot open");
+}
+
+TEST(Cli, Exit2WithLineNumber_WhenOperatorFileMalformed) {
+  const std::string path = testing::TempDir() + "bad_operator.csv";
+  {
+    std::ofstream f(path);
+    const std::vector<std::string> cols = operator_csv_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      f << (i ? "," : "") << cols[i];
+    }
+    f << "\n0";
+    for (std::size_t i = 1; i < cols.size(); ++i) {
+      f << ",0";
+    }
+    f << "\n0.5,oops\n";
+  }
+  expect_bad({"--operator", path}, "bad_operator.csv:3:");
+}
+
+TEST(Cli, HelpPrintsUsage_WhenAsked) {
+  const AppRun r = run({"--help"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("usage: host_sim"), std::string::npos);
+}
+
+TEST(Cli, ListNamesEverySceneAndOperator_WhenAsked) {
+  const AppRun r = run({"--list"});
+  EXPECT_EQ(r.code, 0);
+  for (const Scene& s : all_scenes()) {
+    EXPECT_NE(r.out.find(s.name), std::string::npos) << s.name;
+  }
+  EXPECT_NE(r.out.find("coordinated"), std::string::npos);
+  EXPECT_NE(r.out.find("FILE.csv"), std::string::npos);
+}
+
+TEST(Cli, WritesFourOutputs_WhenRunToCompletion) {
+  const std::string dir = testing::TempDir() + "host_sim_cli_run";
+  std::filesystem::remove_all(dir);
+  const AppRun r = run({"--scene", "unimanual_translation", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("success        yes"), std::string::npos) << r.out;
+  for (const char* f : {"log.csv", "measures.json", "topdown.png", "gui.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+    EXPECT_GT(std::filesystem::file_size(dir + "/" + f), 100U) << f;
+  }
+  std::ifstream json(dir + "/measures.json");
+  std::ostringstream js;
+  js << json.rdbuf();
+  const std::string j = js.str();
+  EXPECT_NE(j.find("\"success\": true"), std::string::npos);
+  EXPECT_NE(j.find("\"coordinated_s\""), std::string::npos);
+  EXPECT_NE(j.find("\"failed_grasps\": 0"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace teleop::host_sim

@@ -1,0 +1,95 @@
+// Every scene completes with each of its scripted operators, meets its success criterion,
+// makes none of the errors the paper counts, and the medication task finishes inside its
+// five minutes. Under the sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "host_sim/simulation.hpp"
+
+namespace teleop::host_sim {
+namespace {
+
+double test_scale() {
+  const char* s = std::getenv("TELEOP_TEST_SCALE");
+  return s == nullptr ? 1.0 : std::atof(s);
+}
+
+struct Case {
+  std::string scene;
+  std::string op;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  for (const Scene& s : all_scenes()) {
+    for (const std::string& op : scripted_operator_names()) {
+      c.push_back({s.name, op});
+    }
+  }
+  return c;
+}
+
+class SceneRun : public testing::TestWithParam<Case> {};
+
+TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
+  const Scene& scene = *find_scene(GetParam().scene);
+  if (test_scale() < 1.0 && scene.max_seconds > 100.0) {
+    GTEST_SKIP() << "long scene skipped at TELEOP_TEST_SCALE < 1";
+  }
+  const Strategy st =
+      GetParam().op == "coordinated" ? Strategy::kCoordinated : Strategy::kSequential;
+  auto op = std::make_unique<ScriptedOperator>(scene.plan(), st, 1);
+  const ScriptedOperator* script = op.get();
+  Simulation sim(scene, make_core_controller("tiago", scene.time_limit_s), std::move(op),
+                 RunOptions{});
+  sim.run();
+  const TaskErrors e = sim.errors();
+  EXPECT_TRUE(sim.success()) << scene.success_text;
+  EXPECT_TRUE(script->finished());
+  EXPECT_EQ(e.collisions, 0);
+  EXPECT_EQ(e.knocked_over, 0);
+  EXPECT_EQ(e.spills, 0);
+  EXPECT_EQ(e.failed_grasps, 0);
+  EXPECT_EQ(e.failed_releases, 0);
+  if (scene.time_limit_s > 0.0) {
+    EXPECT_LE(sim.task_time_s(), scene.time_limit_s);
+    EXPECT_TRUE(sim.status().has_time_limit);
+    EXPECT_NEAR(sim.status().remaining_s, scene.time_limit_s - sim.t_s(), 0.01);
+  }
+  // The measures saw the whole run.
+  EXPECT_NEAR(sim.measures().run_s, sim.t_s(), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, SceneRun, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<Case>& i) {
+                           return i.param.scene + "_" + i.param.op;
+                         });
+
+TEST(SceneRegistry, HasTheCurriculumAndTheFourTasks_WhenListed) {
+  for (const char* n :
+       {"unimanual_translation", "unimanual_rotation", "unimanual_full", "bimanual_handover",
+        "head_arm", "torso_arm", "base_arm", "head_torso_base_arm", "object_organization",
+        "medication_preparation", "hydration", "laundry"}) {
+    EXPECT_NE(find_scene(n), nullptr) << n;
+  }
+  EXPECT_NE(find_scene(default_scene_name()), nullptr);
+  EXPECT_DOUBLE_EQ(find_scene("medication_preparation")->time_limit_s, 300.0);
+}
+
+TEST(Strategies, CoordinatedOverlapsComponentsMore_WhenSamePlan) {
+  const Scene& scene = *find_scene("base_arm");
+  auto run = [&](Strategy st) {
+    Simulation sim(scene, make_core_controller("tiago", 0.0),
+                   std::make_unique<ScriptedOperator>(scene.plan(), st, 1), RunOptions{});
+    sim.run();
+    return sim.measures();
+  };
+  const measures::Measures seq = run(Strategy::kSequential);
+  const measures::Measures coord = run(Strategy::kCoordinated);
+  EXPECT_GT(coord.coordinated_s, seq.coordinated_s + 1.0);
+  EXPECT_LT(coord.run_s, seq.run_s);
+}
+
+}  // namespace
+}  // namespace teleop::host_sim
