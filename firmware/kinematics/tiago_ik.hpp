@@ -30,10 +30,10 @@
 namespace teleop::kinematics {
 
 /// The fixed bounds of the q1 search. The defaults reach the figures. Worst case:
-/// (1 + 2 local_steps + bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
+/// (1 + 2 local_steps + 2 bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
 /// (golden_steps + 2) branch evaluations, then dls_iterations DLS steps.
 struct TiagoIkConfig {
-  int scan_intervals = 128;       ///< q1's soft range is sampled in this many steps (2^k)
+  int scan_intervals = 128;       ///< q1's range in this many steps (power of two, <= 128)
   int local_steps = 8;            ///< warm: q1 steps tried each side of q_prev[0]
   double local_step_rad = 0.015;  ///< warm: their size [rad]
   int bisection_steps = 10;       ///< moving a found q1 back toward q_prev[0]
@@ -41,8 +41,8 @@ struct TiagoIkConfig {
   int golden_candidates = 16;     ///< how many pairs are refined when no sample is feasible
   int dls_iterations = 30;        ///< nearest-pose refinement when nothing is feasible
   double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]
-  double limit_band_rad =
-      0.005;  ///< warm: q1 moves when the score (limit margin, reach) falls below this
+  /// warm: q1 moves when the score (limit margin [rad], reach) falls below this
+  double limit_band_rad = 0.005;
   double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
 };
 
@@ -67,7 +67,12 @@ class TiagoArmIk {
         geo_(tiago_ik_detail::make_geometry(chain_)),
         config_(config),
         tol_(tolerance) {
-    config_.scan_intervals = config_.scan_intervals > kMaxGrid ? kMaxGrid : config_.scan_intervals;
+    // The coarse-to-fine order needs a power of two; round down, within [2, kMaxGrid].
+    int n = 2;
+    while (n * 2 <= config_.scan_intervals && n * 2 <= kMaxGrid) {
+      n *= 2;
+    }
+    config_.scan_intervals = n;
     range_ = geo_.hi[0] - geo_.lo[0];
     step_ = range_ / math::from_double<S>(config_.scan_intervals);
     band_ = math::from_double<S>(config_.limit_band_rad);
@@ -91,8 +96,9 @@ class TiagoArmIk {
     const tiago_ik_detail::WristTarget<S> t = tiago_ik_detail::wrist_target(geo_, goal);
 
     // 1. Warm: the branch q_prev is on, at q_prev's q1 (one branch's work). q1 stays where
-    //    it is until a limit or the reach forces it to move: a target that moved along a
-    //    path with q1 fixed is tracked exactly, and the other joints take the motion.
+    //    it is until a limit or the reach boundary comes within limit_band_rad: a target
+    //    that moved along a path with q1 fixed is tracked exactly, a still one keeps the arm
+    //    still, and the other joints take the motion.
     //    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
     //    q1 so that paths through the wrist singularity pass near it instead of through it.)
     const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
