@@ -104,7 +104,13 @@ void RobotPlant::update_poses() {
   lift.translation.z() += lift_m_;
   torso_ = base_pose() * lift;
   for (std::size_t s = 0; s < 2; ++s) {
-    gripper_[s] = torso_ * chains_[s].fk(q_[s]);
+    // An arm at rest (most ticks) keeps its forward kinematics: 7 sin/cos pairs saved.
+    if (!fk_valid_[s] || q_[s] != fk_q_[s]) {
+      tool_in_torso_[s] = chains_[s].fk(q_[s]);
+      fk_q_[s] = q_[s];
+      fk_valid_[s] = true;
+    }
+    gripper_[s] = torso_ * tool_in_torso_[s];
   }
 }
 

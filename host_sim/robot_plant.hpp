@@ -66,6 +66,9 @@ class RobotPlant {
   Pose3 lift_origin_;
   Pose3 torso_;
   std::array<Pose3, 2> gripper_;
+  std::array<Pose3, 2> tool_in_torso_;  ///< FK cache, valid for fk_q_
+  std::array<std::array<double, 7>, 2> fk_q_{};
+  std::array<bool, 2> fk_valid_{};
   PhysicsWorld world_;
   Lidar lidar_;
   std::array<std::array<double, 7>, 2> q_{};
