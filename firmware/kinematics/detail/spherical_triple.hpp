@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "firmware/math/rotation.hpp"
 
@@ -149,6 +150,28 @@ class SphericalTriple {
     // Last: tc = atan2(sigma X, -sigma Y): cos(tc - m) r = sigma (-Y cos m + X sin m).
     return in_arc(arc_[2], sigma * (p[3] * arc_[2].sin_mid - p[4] * arc_[2].cos_mid),
                   p[3] * p[3] + p[4] * p[4]);
+  }
+
+  /// feasible() for both signs at once (bit 0: sigma = +1, bit 1: sigma = -1), sharing the
+  /// square root and the products: a sign flips only the sigma terms.
+  std::uint8_t feasible_flags(const TripleForms<S>& p) const noexcept {
+    bool pos = true;
+    bool neg = true;
+    if (!arc_[1].always) {
+      const S d = math::clamp(p[2], S(-1), S(1));
+      const S s_alpha = math::safe_sqrt(S(1) - d * d);
+      const S base = arc_[1].cos_mid * d;
+      const S flip = arc_[1].sin_mid * s_alpha;
+      pos = !(base - flip < arc_[1].cos_half);
+      neg = !(base + flip < arc_[1].cos_half);
+    }
+    const S c0 = p[1] * arc_[0].cos_mid + p[0] * arc_[0].sin_mid;
+    const S r0 = p[0] * p[0] + p[1] * p[1];
+    const S c2 = p[3] * arc_[2].sin_mid - p[4] * arc_[2].cos_mid;
+    const S r2 = p[3] * p[3] + p[4] * p[4];
+    pos = pos && in_arc(arc_[0], c0, r0) && in_arc(arc_[2], c2, r2);
+    neg = neg && in_arc(arc_[0], -c0, r0) && in_arc(arc_[2], -c2, r2);
+    return static_cast<std::uint8_t>((pos ? 1U : 0U) | (neg ? 2U : 0U));
   }
 
   /// The three angles of branch sigma for the fixed rotation m (with its forms p), each

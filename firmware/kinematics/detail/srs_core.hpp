@@ -38,7 +38,9 @@ struct ElbowBranch {
   HarmonicRotation<S> wrist;     ///< rot(h5,q5) rot(h6,q6) rot(h7,q7) as a function of psi
   std::array<Harmonic<S>, 5> shoulder_forms{};
   std::array<Harmonic<S>, 5> wrist_forms{};
-  S psi_prev = S(0);  ///< arm angle of q_prev's shoulder against this branch's reference
+  S psi_prev = S(0);      ///< arm angle of q_prev's shoulder against this branch's reference
+  S psi_prev_cos = S(1);  ///< cos(psi_prev), sin(psi_prev): read off directly, no trig
+  S psi_prev_sin = S(0);
 };
 
 /// Everything solve() derives from one target before choosing.
@@ -109,6 +111,11 @@ class SrsCore {
                    w_hat.z() * (p(0, 1) - p(1, 0));
       const S c1 = p.trace() - w_hat.dot(p * w_hat);
       e.psi_prev = math::atan2(s1, c1);
+      const S r = math::sqrt(s1 * s1 + c1 * c1);
+      if (r > tiny) {
+        e.psi_prev_cos = c1 / r;
+        e.psi_prev_sin = s1 / r;
+      }
     }
     return out;
   }
@@ -176,8 +183,8 @@ class SrsCore {
     }
     const S sigma_s = shoulder_.branch_of(q_prev[1]);
     const S sigma_w = wrist_.branch_of(q_prev[5]);
-    const S sn = math::sin(e->psi_prev);
-    const S cs = math::cos(e->psi_prev);
+    const S sn = e->psi_prev_sin;
+    const S cs = e->psi_prev_cos;
     if (!shoulder_.feasible(at(e->shoulder_forms, sn, cs), sigma_s) ||
         !wrist_.feasible(at(e->wrist_forms, sn, cs), sigma_w)) {
       return SrsCandidate<S>{};
@@ -195,7 +202,7 @@ class SrsCore {
       if (!e.valid || !e.exact) {
         continue;
       }
-      const UnitAngle prev = unit(math::cos(e.psi_prev), math::sin(e.psi_prev));
+      const UnitAngle prev = unit(e.psi_prev_cos, e.psi_prev_sin);
       const TripleArcs sh = triple_arcs(shoulder_, e.shoulder_forms, prev);
       const TripleArcs wr = triple_arcs(wrist_, e.wrist_forms, prev);
       // Merge: after passing root k of a triple, that triple is on its arc k; before the
@@ -424,8 +431,7 @@ class SrsCore {
           out.n == 0 ? anywhere
                      : midpoint(out.roots[k], out.roots[k + 1 < out.n ? k + 1 : 0], out.n == 1);
       const TripleForms<S> p = at(forms, mid.s, mid.c);
-      out.flags[k] = static_cast<std::uint8_t>((t.feasible(p, S(1)) ? 1U : 0U) |
-                                               (t.feasible(p, S(-1)) ? 2U : 0U));
+      out.flags[k] = t.feasible_flags(p);
     }
     return out;
   }
