@@ -334,14 +334,14 @@ class DriveAction final : public Action {
     const bool turn = !yaw_ok && (ctx.strategy == Strategy::kCoordinated || pos_ok);
     HandRig& left = ctx.hands[robots::kLeft];
     if (translate) {
-      const double m = std::clamp(0.3 + 2.0 * n, 0.0, 1.0);
+      const double m = std::clamp(0.4 + 2.0 * n, 0.0, 1.0);
       left.pad = {-(ey / n) * m, (ex / n) * m};
       left.pad_pressed = true;
     }
     if (turn && !ctx.right_pad_claimed) {
       ctx.right_pad_claimed = true;
       HandRig& right = ctx.hands[robots::kRight];
-      const double m = std::clamp(0.35 + 1.2 * std::abs(eyaw), 0.0, 1.0);
+      const double m = std::clamp(0.45 + 1.2 * std::abs(eyaw), 0.0, 1.0);
       right.pad = {eyaw > 0.0 ? -m : m, 0.0};
       right.pad_pressed = true;
     }

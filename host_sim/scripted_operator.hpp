@@ -47,7 +47,7 @@ struct OperatorStyle {
   double reach_tolerance_m = 0.015;   ///< a hand is "there" within this [m]
   double drive_tolerance_m = 0.03;    ///< base position tolerance [m]
   double drive_tolerance_rad = 0.02;  ///< base yaw tolerance [rad]
-  double action_timeout_s = 30.0;     ///< give up on an action after this [s]
+  double action_timeout_s = 60.0;     ///< give up on an action after this [s]
 };
 
 // Action builders. `side` is robots::kLeft or kRight.

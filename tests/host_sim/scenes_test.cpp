@@ -47,6 +47,7 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
   const TaskErrors e = sim.errors();
   EXPECT_TRUE(sim.success()) << scene.success_text;
   EXPECT_TRUE(script->finished());
+  EXPECT_EQ(script->timeouts(), 0) << "an action of the plan gave up";
   EXPECT_EQ(e.collisions, 0);
   EXPECT_EQ(e.knocked_over, 0);
   EXPECT_EQ(e.spills, 0);
