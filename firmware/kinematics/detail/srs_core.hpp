@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 
+#include "firmware/kinematics/detail/arm_angle_arcs.hpp"
 #include "firmware/kinematics/detail/spherical_triple.hpp"
 #include "firmware/kinematics/detail/srs_geometry.hpp"
 #include "firmware/kinematics/subproblems.hpp"
@@ -131,8 +132,8 @@ class SrsCore {
                            const S* cost_bound = nullptr) const noexcept {
     const S sn = sin_psi != nullptr ? *sin_psi : math::sin(psi);
     const S cs = cos_psi != nullptr ? *cos_psi : math::cos(psi);
-    const TripleForms<S> ps = at(e.shoulder_forms, sn, cs);
-    const TripleForms<S> pw = at(e.wrist_forms, sn, cs);
+    const TripleForms<S> ps = forms_at(e.shoulder_forms, sn, cs);
+    const TripleForms<S> pw = forms_at(e.wrist_forms, sn, cs);
     const S mid_s = shoulder_.middle_angle(ps, sigma_s, q_prev[1]);
     const S mid_w = wrist_.middle_angle(pw, sigma_w, q_prev[5]);
     SrsCandidate<S> c;
@@ -185,8 +186,8 @@ class SrsCore {
     const S sigma_w = wrist_.branch_of(q_prev[5]);
     const S sn = e->psi_prev_sin;
     const S cs = e->psi_prev_cos;
-    if (!shoulder_.feasible(at(e->shoulder_forms, sn, cs), sigma_s) ||
-        !wrist_.feasible(at(e->wrist_forms, sn, cs), sigma_w)) {
+    if (!shoulder_.feasible(forms_at(e->shoulder_forms, sn, cs), sigma_s) ||
+        !wrist_.feasible(forms_at(e->wrist_forms, sn, cs), sigma_w)) {
       return SrsCandidate<S>{};
     }
     return evaluate(*e, e->psi_prev, sigma_s, sigma_w, q_prev, nullptr, &sn, &cs);
@@ -202,12 +203,12 @@ class SrsCore {
       if (!e.valid || !e.exact) {
         continue;
       }
-      const UnitAngle prev = unit(e.psi_prev_cos, e.psi_prev_sin);
-      const TripleArcs sh = triple_arcs(shoulder_, e.shoulder_forms, prev);
-      const TripleArcs wr = triple_arcs(wrist_, e.wrist_forms, prev);
+      const UnitAngle<S> prev = unit_angle(e.psi_prev_cos, e.psi_prev_sin);
+      const TripleArcs<S> sh = triple_arcs(shoulder_, e.shoulder_forms, prev);
+      const TripleArcs<S> wr = triple_arcs(wrist_, e.wrist_forms, prev);
       // Merge: after passing root k of a triple, that triple is on its arc k; before the
       // first root it is on its last (wrapping) arc.
-      std::array<UnitAngle, kMaxRoots> roots{};
+      std::array<UnitAngle<S>, kMaxRoots> roots{};
       std::array<std::uint8_t, kMaxRoots> flags{};
       std::size_t n = 0;
       std::size_t i = 0;
@@ -237,7 +238,7 @@ class SrsCore {
       std::array<SideMemo, 4> memo{};  // shoulder +, shoulder -, wrist +, wrist -
       for (std::uint8_t combo = 0; combo < 4; ++combo) {
         const auto bit = static_cast<std::uint8_t>(1U << combo);
-        UnitAngle psi = prev;
+        UnitAngle<S> psi = prev;
         bool found = (flags[prev_arc] & bit) != 0;
         if (!found && n > 0) {
           found = nearest_feasible_end(prev, roots, n, flags, bit, psi);
@@ -327,22 +328,6 @@ class SrsCore {
     }
   }
 
-  static TripleForms<S> at(const std::array<Harmonic<S>, 5>& f, S sn, S cs) noexcept {
-    return {f[0].at(sn, cs), f[1].at(sn, cs), f[2].at(sn, cs), f[3].at(sn, cs), f[4].at(sn, cs)};
-  }
-
-  // An angle as a unit vector with a pseudo-angle key, monotonic in the angle on [0, 2 pi):
-  // 1 - c on the upper half, 3 + c on the lower; sorting by it needs no atan2.
-  struct UnitAngle {
-    S c = S(1);
-    S s = S(0);
-    S key = S(0);
-  };
-
-  static UnitAngle unit(S c, S s) noexcept {
-    return UnitAngle{c, s, s >= S(0) ? S(1) - c : S(3) + c};
-  }
-
   // One triple's angles at one psi, kept for the other sign combination that shares them
   // (combinations landing on the same psi, often psi_prev, share a shoulder or a wrist).
   struct SideMemo {
@@ -354,8 +339,9 @@ class SrsCore {
 
   // evaluate() for best_in_intervals: memoised sides, and the elbow plus the two middle
   // joints as a lower bound on the cost that drops a branch before its atan2 calls.
-  SrsCandidate<S> evaluate_memo(const ElbowBranch<S>& e, const UnitAngle& psi, std::uint8_t combo,
-                                const Joints& q_prev, std::array<SideMemo, 4>& memo,
+  SrsCandidate<S> evaluate_memo(const ElbowBranch<S>& e, const UnitAngle<S>& psi,
+                                std::uint8_t combo, const Joints& q_prev,
+                                std::array<SideMemo, 4>& memo,
                                 const SrsCandidate<S>& best) const noexcept {
     const std::size_t is = (combo & 1U) == 0 ? 0 : 1;
     const std::size_t iw = (combo & 2U) == 0 ? 2 : 3;
@@ -370,11 +356,11 @@ class SrsCore {
     S mid_s = have_s ? ms.t[1] : S(0);
     S mid_w = have_w ? mw.t[1] : S(0);
     if (!have_s) {
-      ps = at(e.shoulder_forms, psi.s, psi.c);
+      ps = forms_at(e.shoulder_forms, psi.s, psi.c);
       mid_s = shoulder_.middle_angle(ps, sigma_s, q_prev[1]);
     }
     if (!have_w) {
-      pw = at(e.wrist_forms, psi.s, psi.c);
+      pw = forms_at(e.wrist_forms, psi.s, psi.c);
       mid_w = wrist_.middle_angle(pw, sigma_w, q_prev[5]);
     }
     SrsCandidate<S> c;
@@ -410,143 +396,6 @@ class SrsCore {
       c.cost += math::square(c.q[i] - q_prev[i]);
     }
     return c;
-  }
-
-  // One triple's limit crossings, sorted, and on each arc (from root k to root k + 1) which
-  // signs are feasible: bit 0 sigma = +1, bit 1 sigma = -1.
-  struct TripleArcs {
-    std::array<UnitAngle, kMaxRoots / 2> roots{};
-    std::array<std::uint8_t, kMaxRoots / 2> flags{};
-    std::size_t n = 0;
-  };
-
-  TripleArcs triple_arcs(const SphericalTriple<S>& t, const std::array<Harmonic<S>, 5>& forms,
-                         const UnitAngle& anywhere) const noexcept {
-    TripleArcs out;
-    collect_roots(t.limit_equations(forms), out.roots, out.n);
-    sort(out.roots, out.n);
-    const std::size_t arcs = out.n == 0 ? 1 : out.n;
-    for (std::size_t k = 0; k < arcs; ++k) {
-      const UnitAngle mid =
-          out.n == 0 ? anywhere
-                     : midpoint(out.roots[k], out.roots[k + 1 < out.n ? k + 1 : 0], out.n == 1);
-      const TripleForms<S> p = at(forms, mid.s, mid.c);
-      out.flags[k] = t.feasible_flags(p);
-    }
-    return out;
-  }
-
-  // Shoulder bits (+, -) and wrist bits (+, -) to the four combination bits of a branch.
-  static std::uint8_t combine_flags(std::uint8_t sh, std::uint8_t wr) noexcept {
-    const bool sp = (sh & 1U) != 0;
-    const bool sn = (sh & 2U) != 0;
-    const bool wp = (wr & 1U) != 0;
-    const bool wn = (wr & 2U) != 0;
-    return static_cast<std::uint8_t>((sp && wp ? 1U : 0U) | (sn && wp ? 2U : 0U) |
-                                     (sp && wn ? 4U : 0U) | (sn && wn ? 8U : 0U));
-  }
-
-  // Roots of k_s sin + k_c cos + k_0 = 0, i.e. A cos + B sin = C with (A, B) = rho (cos phi,
-  // sin phi): psi = phi +- delta, cos(delta) = C / rho; built from sums of angles.
-  template <std::size_t M>
-  static void collect_roots(const LimitEquations<S>& eq, std::array<UnitAngle, M>& roots,
-                            std::size_t& n) noexcept {
-    const S tiny = math::from_double<S>(1e2 * math::ScalarTraits<S>::kEpsilon);
-    for (const Harmonic<S>& h : eq) {
-      const S rho2 = h.k_c * h.k_c + h.k_s * h.k_s;
-      if (!(rho2 > tiny * tiny)) {
-        continue;
-      }
-      const S rho = math::sqrt(rho2);
-      const S cd = -h.k_0 / rho;
-      if (!(cd < S(1) && cd > S(-1)) || n + 2 > roots.size()) {
-        continue;  // no crossing (or a tangency, which changes no feasibility)
-      }
-      const S sd = math::sqrt(S(1) - cd * cd);
-      const S cp = h.k_c / rho;
-      const S sp = h.k_s / rho;
-      roots[n++] = unit(cp * cd - sp * sd, sp * cd + cp * sd);
-      roots[n++] = unit(cp * cd + sp * sd, sp * cd - cp * sd);
-    }
-  }
-
-  template <std::size_t M>
-  static void sort(std::array<UnitAngle, M>& r, std::size_t n) noexcept {
-    for (std::size_t i = 1; i < n; ++i) {
-      const UnitAngle x = r[i];
-      std::size_t j = i;
-      while (j > 0 && x.key < r[j - 1].key) {
-        r[j] = r[j - 1];
-        --j;
-      }
-      r[j] = x;
-    }
-  }
-
-  // Is key k on the counter-clockwise arc from key a to key b (the whole circle if full)?
-  static bool in_arc(S k, S a, S b, bool full) noexcept {
-    if (full) {
-      return true;
-    }
-    return a <= b ? (a <= k && k < b) : (a <= k || k < b);
-  }
-
-  // The midpoint of the counter-clockwise arc a -> b, by the half-angle formulas.
-  static UnitAngle midpoint(const UnitAngle& a, const UnitAngle& b, bool full) noexcept {
-    if (full) {
-      return unit(-a.c, -a.s);
-    }
-    const S cos_w = math::clamp(a.c * b.c + a.s * b.s, S(-1), S(1));
-    const S sin_w = a.c * b.s - a.s * b.c;
-    const S ch = (sin_w >= S(0) ? S(1) : S(-1)) * math::safe_sqrt((S(1) + cos_w) / S(2));
-    const S sh = math::safe_sqrt((S(1) - cos_w) / S(2));
-    return unit(a.c * ch - a.s * sh, a.s * ch + a.c * sh);
-  }
-
-  // u rotated by the angle whose cosine and sine are (c, s).
-  static UnitAngle rotated(const UnitAngle& u, S c, S s) noexcept {
-    return unit(u.c * c - u.s * s, u.s * c + u.c * s);
-  }
-
-  // The end of a feasible arc nearest psi_prev, moved 1e-4 rad inside (or to the midpoint
-  // of a narrower arc): psi is self-motion, so that costs no pose accuracy, and it keeps
-  // the answer off the limit itself.
-  static bool nearest_feasible_end(const UnitAngle& prev,
-                                   const std::array<UnitAngle, kMaxRoots>& roots, std::size_t n,
-                                   const std::array<std::uint8_t, kMaxRoots>& flags,
-                                   std::uint8_t bit, UnitAngle& out) noexcept {
-    const S nudge_c = math::from_double<S>(0.99999999500000004);  // cos(1e-4)
-    const S nudge_s = math::from_double<S>(9.9999999833333e-05);  // sin(1e-4)
-    std::size_t best = n;
-    bool at_start = true;
-    S best_dot = S(0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if ((flags[i] & bit) == 0) {
-        continue;
-      }
-      const UnitAngle& a = roots[i];
-      const UnitAngle& b = roots[i + 1 < n ? i + 1 : 0];
-      const S dot_a = prev.c * a.c + prev.s * a.s;  // nearer = larger cosine
-      const S dot_b = prev.c * b.c + prev.s * b.s;
-      const S dot = math::max(dot_a, dot_b);
-      if (best == n || dot > best_dot) {
-        best = i;
-        at_start = dot_a >= dot_b;
-        best_dot = dot;
-      }
-    }
-    if (best == n) {
-      return false;
-    }
-    const UnitAngle& a = roots[best];
-    const UnitAngle& b = roots[best + 1 < n ? best + 1 : 0];
-    const UnitAngle mid = midpoint(a, b, n == 1);
-    if (n > 1 && a.c * mid.c + a.s * mid.s > nudge_c) {
-      out = mid;  // narrower than two nudges
-    } else {
-      out = at_start ? rotated(a, nudge_c, nudge_s) : rotated(b, nudge_c, -nudge_s);
-    }
-    return true;
   }
 
   S fit_joint(S t, std::size_t j, S prev) const noexcept {
