@@ -86,7 +86,7 @@ std::string summary_text(const Simulation& sim, const RunInfo& info) {
       "  near obstacle  %.1f s; arm length limit %.1f s; head pan limit %.1f s\n",
       info.scene.c_str(), info.op.c_str(), info.profile.c_str(), info.seed,
       sim.success() ? "yes" : "no", sim.task_time_s(),
-      sim.scene().time_limit_s > 0.0
+      sim.scene().time_limit_s > 0.0 && sim.success()
           ? (sim.task_time_s() <= sim.scene().time_limit_s ? " (within the limit)"
                                                            : " (over the limit)")
           : "",
