@@ -118,6 +118,70 @@ TEST(Cli, Exit2WithLineNumber_WhenOperatorFileMalformed) {
   expect_bad({"--operator", path}, "bad_operator.csv:3:");
 }
 
+TEST(Cli, RecordedOperatorDrivesTheBase_WhenCsvPlaysLeftPadForward) {
+  // GIVEN a recording: still for 0.5 s, then the left pad clicked forward for 1 s
+  const std::string path = testing::TempDir() + "forward.csv";
+  {
+    std::ofstream f(path);
+    const std::vector<std::string> cols = operator_csv_columns();
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      f << (i ? "," : "") << cols[i];
+    }
+    f << "\n";
+    for (const double t : {0.0, 0.5, 1.5}) {
+      const bool pushing = t == 0.5;
+      for (std::size_t i = 0; i < cols.size(); ++i) {
+        const std::string& c = cols[i];
+        double v = 0.0;
+        if (c == "t") v = t;
+        if (c == "head_qw" || c == "left_qw" || c == "right_qw") v = 1.0;
+        if (c == "head_py") v = 1.6;
+        if (c == "left_py" || c == "right_py") v = 1.1;
+        if (c == "left_px") v = -0.2;
+        if (c == "right_px") v = 0.2;
+        if (pushing && (c == "left_pad_y" || c == "left_pad_press")) v = 1.0;
+        f << (i ? "," : "") << v;
+      }
+      f << "\n";
+    }
+  }
+  const std::string dir = testing::TempDir() + "host_sim_csv_run";
+  std::filesystem::remove_all(dir);
+  // WHEN host_sim plays it for 3 s
+  const AppRun r = run({"--scene", "base_arm", "--operator", path, "--seconds", "3", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // THEN the base moved forward (x) and the link never counted as lost
+  std::ifstream log(dir + "/log.csv");
+  std::string line, last;
+  std::getline(log, line);
+  const std::string header = line;
+  int rows = 0;
+  bool lost = false;
+  std::size_t lost_col = 0, x_col = 0, col = 0;
+  for (std::size_t p = 0, q; p <= header.size(); p = q + 1, ++col) {
+    q = header.find(',', p);
+    q = q == std::string::npos ? header.size() : q;
+    const std::string name = header.substr(p, q - p);
+    lost_col = name == "input_lost" ? col : lost_col;
+    x_col = name == "base_x" ? col : x_col;
+  }
+  auto field = [](const std::string& row, std::size_t k) {
+    std::size_t p = 0;
+    for (std::size_t i = 0; i < k; ++i) {
+      p = row.find(',', p) + 1;
+    }
+    return std::stod(row.substr(p, row.find(',', p) - p));
+  };
+  while (std::getline(log, line)) {
+    ++rows;
+    lost = lost || field(line, lost_col) != 0.0;
+    last = line;
+  }
+  EXPECT_EQ(rows, 1500);  // 3 s at 500 Hz
+  EXPECT_FALSE(lost);
+  EXPECT_GT(field(last, x_col), 0.1);
+}
+
 TEST(Cli, HelpPrintsUsage_WhenAsked) {
   const AppRun r = run({"--help"});
   EXPECT_EQ(r.code, 0);
