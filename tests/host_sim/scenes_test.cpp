@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <ostream>
 
 #include "host_sim/simulation.hpp"
 
@@ -19,6 +20,10 @@ struct Case {
   std::string scene;
   std::string op;
 };
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.scene << " / " << c.op;
+}
 
 std::vector<Case> cases() {
   std::vector<Case> c;
