@@ -163,7 +163,8 @@ class TiagoArmIk {
     bool have_nearest = false;
     S nearest_d = S(0);
     std::array<Candidate, tiago_ik_detail::kBranches> all{};
-    std::array<std::array<S, tiago_ik_detail::kBranches>, kMaxGrid + 1> scores{};
+    // Scores only rank windows: kept as float whatever S is (4 KB of stack, not 8 in double).
+    std::array<std::array<float, tiago_ik_detail::kBranches>, kMaxGrid + 1> scores{};
     const int n = config_.scan_intervals;
     for (int k = -1; k <= n; ++k) {
       const int grid = k < 0 ? -1 : static_cast<int>(bit_reversed(k, n) * n + 0.5);
@@ -171,7 +172,8 @@ class TiagoArmIk {
       tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
       for (const Candidate& c : all) {
         if (grid >= 0) {
-          scores[static_cast<std::size_t>(grid)][c.branch] = c.score();
+          scores[static_cast<std::size_t>(grid)][c.branch] =
+              static_cast<float>(math::to_double(c.score()));
         }
         if (c.score() > best_any.score()) {
           best_any = c;
@@ -199,11 +201,11 @@ class TiagoArmIk {
     for (int k = 0; k <= n; ++k) {
       const auto uk = static_cast<std::size_t>(k);
       for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
-        const S sc = scores[uk][b];
+        const float sc = scores[uk][b];
         const bool left_ok = k == 0 || !(scores[uk - 1][b] > sc);
         const bool right_ok = k == n || !(scores[uk + 1][b] > sc);
         if (left_ok && right_ok) {
-          ranked.offer(sc, grid_q1(k), b);
+          ranked.offer(math::from_double<S>(static_cast<double>(sc)), grid_q1(k), b);
         }
       }
     }
