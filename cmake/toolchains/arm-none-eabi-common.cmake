@@ -28,6 +28,10 @@ set(CMAKE_CXX_FLAGS_INIT
 # _start would pull in newlib's atexit machinery. -nostdlib: only what we name is linked
 # (libc for memcpy/memset, libm for float math, libgcc for soft-float and division), so
 # libstdc++/libsupc++ (operator new) can never sneak in.
+# Release at -O2, not -O3: -O3 roughly doubles the image (121 KiB of the 128 KiB budget vs
+# 60 KiB) for about 20% fewer instructions per tick (docs/targets.md has both).
+# (A cache entry: CMake appends its own -O3 to the _INIT variable, and the last -O wins.)
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags for the Cortex-M images")
 set(CMAKE_EXE_LINKER_FLAGS_INIT "${TELEOP_CPU_FLAGS} -nostartfiles -nostdlib -Wl,--gc-sections")
 set(CMAKE_CXX_STANDARD_LIBRARIES "-Wl,--start-group -lc -lm -lgcc -Wl,--end-group")
 
