@@ -6,10 +6,12 @@ teleop_add_test(test_host_sim SOURCES
   objects_test.cpp
   cli_test.cpp
   csv_operator_test.cpp
+  lsan_suppressions.cpp
   LIBS teleop_host_sim)
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
   scenes_test.cpp
   determinism_test.cpp
+  lsan_suppressions.cpp
   LIBS teleop_host_sim)
 
 # The real executable on a bad argument: one line on stderr, exit code 2.
