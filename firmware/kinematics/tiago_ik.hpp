@@ -44,7 +44,30 @@ struct TiagoIkConfig {
   /// warm: q1 moves when the score (limit margin [rad], reach) falls below this
   double limit_band_rad = 0.005;
   double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
+  /// Per-solve budget of branch evaluations for stages 3 and 4 (a scan sample costs 1 plus
+  /// its complete branches; stages 1-2 count too). When it runs out the search stops with
+  /// what it has (the nearest feasible answer so far, else stage 5 from the best candidate).
+  /// The default never binds (the worst case is about 2,500); see default_tiago_ik_config.
+  int max_evaluations = 4096;
 };
+
+/// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
+/// profile, docs/ik_tiago.md) the fallbacks are bounded to a tick's instruction budget: 96
+/// evaluations for the scan and refinement (about 12 coarse-to-fine samples of q1), 5
+/// bisection steps (q1 to 0.5 mrad of the band's edge), 4 x 10 golden-section steps and 8
+/// DLS iterations. float and double keep the full search.
+template <class S>
+constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
+  TiagoIkConfig c{};
+  if constexpr (math::ScalarTraits<S>::kIsFixedPoint) {
+    c.max_evaluations = 96;
+    c.bisection_steps = 5;
+    c.golden_candidates = 4;
+    c.golden_steps = 10;
+    c.dls_iterations = 8;
+  }
+  return c;
+}
 
 /// Tolerances for kSolved on scalar S: 1e-9 in double, about 1e-4 in float.
 template <class S>
@@ -61,7 +84,8 @@ class TiagoArmIk {
   using Joints = std::array<S, 7>;
 
   /// `spec`: the arm as robots::make_arm builds it (either side).
-  explicit TiagoArmIk(const robots::ArmSpec& spec, const TiagoIkConfig& config = {},
+  explicit TiagoArmIk(const robots::ArmSpec& spec,
+                      const TiagoIkConfig& config = default_tiago_ik_config<S>(),
                       const IkTolerance<S>& tolerance = default_ik_tolerance<S>()) noexcept
       : chain_(spec),
         geo_(tiago_ik_detail::make_geometry(chain_)),
@@ -78,6 +102,10 @@ class TiagoArmIk {
     band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
+    rotation_tol_ = math::from_double<S>(config_.max_rotation_error);
+    golden_ratio_ = math::from_double<S>(0.61803398874989485);
+    dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
+                        math::from_double<S>(0.1), math::from_double<S>(0.2)};
   }
 
   /// target: grasping-point pose in the chain base (torso link) frame, the frame
@@ -101,6 +129,7 @@ class TiagoArmIk {
     //    still, and the other joints take the motion.
     //    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
     //    q1 so that paths through the wrist singularity pass near it instead of through it.)
+    int spent = 1;  // branch evaluations so far (config_.max_evaluations bounds stages 3-4)
     const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
     const bool tracking = max_step(warm.q, seed) <= warm_jump_;
     if (warm.feasible() && tracking && !(warm.score() < band_)) {
@@ -127,15 +156,16 @@ class TiagoArmIk {
         bool have = false;
         S pulled_d = S(0);
         for (const S sign : {S(1), S(-1)}) {
-          const S from = seed[0] + sign * local_step_ * math::from_double<S>(k - 1);
-          const S q1 = seed[0] + sign * local_step_ * math::from_double<S>(k);
+          const S from = seed[0] + sign * local_step_ * S(k - 1);
+          const S q1 = seed[0] + sign * local_step_ * S(k);
           if (q1 > geo_.hi[0] || q1 < geo_.lo[0]) {
             continue;
           }
           const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
+          ++spent;
           if (c.feasible() && max_step(c.q, seed) <= warm_jump_ &&
               (!(c.score() < band_) || !warm.feasible())) {
-            const Candidate p = pull_toward(t, c, from, seed);
+            const Candidate p = pull_toward(t, c, from, seed, spent);
             const S d = tiago_ik_detail::distance2(p.q, seed);
             if (!have || d < pulled_d) {
               pulled = p;
@@ -153,73 +183,12 @@ class TiagoArmIk {
       }
     }
 
-    // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
-    //    first). Cold: the nearest feasible branch of the first sample that has one. Warm
-    //    (tracking, but the local search failed): every sample, and the feasible answer
-    //    nearest q_prev, so the unavoidable jump is as small as the grid allows. Every
-    //    branch's score at every grid sample is kept for stage 4.
+    // 3-4. Global scan and refinement (out of line: their tables are not on the stack
+    //      while stage 5's DLS runs).
     Candidate best_any = warm;
-    Candidate nearest{};
-    bool have_nearest = false;
-    S nearest_d = S(0);
-    std::array<Candidate, tiago_ik_detail::kBranches> all{};
-    // Scores only rank windows: kept as float whatever S is (4 KB of stack, not 8 in double).
-    std::array<std::array<float, tiago_ik_detail::kBranches>, kMaxGrid + 1> scores{};
-    const int n = config_.scan_intervals;
-    for (int k = -1; k <= n; ++k) {
-      const int grid = k < 0 ? -1 : static_cast<int>(bit_reversed(k, n) * n + 0.5);
-      const S q1 = k < 0 ? seed[0] : grid_q1(grid);
-      tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
-      for (const Candidate& c : all) {
-        if (grid >= 0) {
-          scores[static_cast<std::size_t>(grid)][c.branch] =
-              static_cast<float>(math::to_double(c.score()));
-        }
-        if (c.score() > best_any.score()) {
-          best_any = c;
-        }
-        if (c.feasible()) {
-          const S d = tiago_ik_detail::distance2(c.q, seed);
-          if (!have_nearest || d < nearest_d) {
-            nearest = c;
-            nearest_d = d;
-            have_nearest = true;
-          }
-        }
-      }
-      if (have_nearest && !tracking) {
-        break;
-      }
-    }
-    if (have_nearest) {
-      return finish(nearest.q, goal);
-    }
-
-    // 4. Windows narrower than the grid step: each branch's local maxima of the score along
-    //    the grid, best first, are refined by golden-section search on their two intervals.
-    Ranked ranked{};
-    for (int k = 0; k <= n; ++k) {
-      const auto uk = static_cast<std::size_t>(k);
-      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
-        const float sc = scores[uk][b];
-        const bool left_ok = k == 0 || !(scores[uk - 1][b] > sc);
-        const bool right_ok = k == n || !(scores[uk + 1][b] > sc);
-        if (left_ok && right_ok) {
-          ranked.offer(math::from_double<S>(static_cast<double>(sc)), grid_q1(k), b);
-        }
-      }
-    }
-    const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
-                                   ? ranked.count
-                                   : static_cast<std::size_t>(config_.golden_candidates);
-    for (std::size_t i = 0; i < refine; ++i) {
-      const Candidate c = golden_max(t, ranked.q1[i], ranked.branch[i], seed);
-      if (c.feasible()) {
-        return finish(c.q, goal);
-      }
-      if (c.score() > best_any.score()) {
-        best_any = c;
-      }
+    Candidate found{};
+    if (search(t, seed, tracking, spent, best_any, found)) {
+      return finish(found.q, goal);
     }
 
     // 5. Nothing exact inside the limits: the nearest reachable pose.
@@ -281,7 +250,98 @@ class TiagoArmIk {
   };
 
   S grid_q1(int k) const noexcept {
-    return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * math::from_double<S>(k);
+    return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
+  }
+
+  /// Stages 3 and 4 (see solve): true with `found` feasible, else `best_any` is the best
+  /// candidate seen. At most config_.max_evaluations branch evaluations in all (`spent`
+  /// counts them). Out of line so that its frame is not under stage 5's.
+  [[gnu::noinline]] bool search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
+                                bool tracking, int& spent, Candidate& best_any,
+                                Candidate& found) const noexcept {
+    // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
+    //    first). Cold: the nearest feasible branch of the first sample that has one. Warm
+    //    (tracking, but the local search failed): every sample, and the feasible answer
+    //    nearest q_prev, so the unavoidable jump is as small as the grid (and the budget)
+    //    allows.
+    bool have_nearest = false;
+    S nearest_d = S(0);
+    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    const int n = config_.scan_intervals;
+    for (int k = -1; k <= n && spent < config_.max_evaluations; ++k) {
+      const S q1 = k < 0 ? seed[0] : grid_q1(bit_reversed(k, n));
+      spent += 1 + tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
+      for (const Candidate& c : all) {
+        if (c.score() > best_any.score()) {
+          best_any = c;
+        }
+        if (c.feasible()) {
+          const S d = tiago_ik_detail::distance2(c.q, seed);
+          if (!have_nearest || d < nearest_d) {
+            found = c;
+            nearest_d = d;
+            have_nearest = true;
+          }
+        }
+      }
+      if (have_nearest && !tracking) {
+        break;
+      }
+    }
+    if (have_nearest) {
+      return true;
+    }
+
+    // 4. Windows narrower than the grid step: each branch's local maxima of the score along
+    //    the grid, best first, are refined by golden-section search on their two intervals.
+    //    The grid is walked again in natural order with a three-sample window (no table of
+    //    every sample's scores: that was 4 KB of stack); a budget cut leaves the maxima
+    //    found so far.
+    Ranked ranked{};
+    using Row = std::array<S, tiago_ik_detail::kBranches>;
+    std::array<Row, 3> window{};  // samples m - 1, m, m + 1 at [0], [1], [2]
+    for (int k = 0; k <= n + 1; ++k) {
+      if (k <= n) {
+        if (spent >= config_.max_evaluations) {
+          break;
+        }
+        spent += 1 + tiago_ik_detail::solve_all(geo_, t, grid_q1(k), seed, all);
+        window[0] = window[1];
+        window[1] = window[2];
+        for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
+          window[2][b] = all[b].score();
+        }
+      } else {
+        window[0] = window[1];
+        window[1] = window[2];
+      }
+      const int m = k - 1;  // the sample whose neighbours are now known
+      if (m < 0) {
+        continue;
+      }
+      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
+        const S sc = window[1][b];
+        const bool left_ok = m == 0 || !(window[0][b] > sc);
+        const bool right_ok = m == n || !(window[2][b] > sc);
+        if (left_ok && right_ok) {
+          ranked.offer(sc, grid_q1(m), b);
+        }
+      }
+    }
+    const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
+                                   ? ranked.count
+                                   : static_cast<std::size_t>(config_.golden_candidates);
+    for (std::size_t i = 0; i < refine && spent < config_.max_evaluations; ++i) {
+      const Candidate c = golden_max(t, ranked.q1[i], ranked.branch[i], seed, spent);
+      if (c.feasible()) {
+        found = c;
+        return true;
+      }
+      if (c.score() > best_any.score()) {
+        best_any = c;
+      }
+    }
+    return false;
   }
 
   Joints sanitized(const Joints& q) const noexcept {
@@ -307,7 +367,7 @@ class TiagoArmIk {
       }
     }
     const math::Mat3<S> e = target.rotation.transpose() * target.rotation;
-    const S tol = math::from_double<S>(config_.max_rotation_error);
+    const S tol = rotation_tol_;
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         if (math::abs(e(i, j) - (i == j ? S(1) : S(0))) > tol) {
@@ -329,11 +389,11 @@ class TiagoArmIk {
     return true;
   }
 
-  /// Sample k of 0..n as a fraction of the range [0, 1], coarse to fine: 1/2, 1/4, 3/4, 1/8,
-  /// ... (bit reversal of k; n is a power of two), then 1 (the upper limit) last.
-  static double bit_reversed(int k, int n) noexcept {
+  /// Grid index of scan sample k of 0..n, coarse to fine: n/2, n/4, 3n/4, n/8, ... (bit
+  /// reversal of k; n is a power of two), then n (the upper limit) last. Integers only.
+  static int bit_reversed(int k, int n) noexcept {
     if (k >= n) {
-      return 1.0;
+      return n;
     }
     unsigned r = 0;
     unsigned rest = static_cast<unsigned>(k);
@@ -341,7 +401,7 @@ class TiagoArmIk {
       r = (r << 1U) | (rest & 1U);
       rest >>= 1U;
     }
-    return static_cast<double>(r) / static_cast<double>(n);
+    return static_cast<int>(r);
   }
 
   static S max_step(const Joints& a, const Joints& b) noexcept {
@@ -355,7 +415,7 @@ class TiagoArmIk {
   /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
   /// keeping a score of min(limit band, its score): q1 moves no further than it must.
   Candidate pull_toward(const tiago_ik_detail::WristTarget<S>& t, const Candidate& feasible, S from,
-                        const Joints& seed) const noexcept {
+                        const Joints& seed, int& spent) const noexcept {
     const S keep = math::min(band_, feasible.score());
     Candidate best = feasible;
     S in = feasible.q[0];
@@ -363,6 +423,7 @@ class TiagoArmIk {
     for (int i = 0; i < config_.bisection_steps; ++i) {
       const S mid = (in + out) / S(2);
       const Candidate c = tiago_ik_detail::solve_branch(geo_, t, mid, feasible.branch, seed);
+      ++spent;
       if (c.feasible() && !(c.score() < keep)) {
         best = c;
         in = mid;
@@ -376,8 +437,8 @@ class TiagoArmIk {
   /// Golden-section maximisation of one branch's score over the sample's neighbourhood;
   /// stops at the first feasible point.
   Candidate golden_max(const tiago_ik_detail::WristTarget<S>& t, S around, std::uint8_t branch,
-                       const Joints& seed) const noexcept {
-    const S ratio = math::from_double<S>(0.61803398874989485);
+                       const Joints& seed, int& spent) const noexcept {
+    const S ratio = golden_ratio_;
     S a = math::max(geo_.lo[0], around - step_);
     S b = math::min(geo_.hi[0], around + step_);
     S x1 = b - ratio * (b - a);
@@ -385,7 +446,8 @@ class TiagoArmIk {
     Candidate c1 = tiago_ik_detail::solve_branch(geo_, t, x1, branch, seed);
     Candidate c2 = tiago_ik_detail::solve_branch(geo_, t, x2, branch, seed);
     Candidate best = c1.score() > c2.score() ? c1 : c2;
-    for (int i = 0; i < config_.golden_steps; ++i) {
+    spent += 2;
+    for (int i = 0; i < config_.golden_steps && spent < config_.max_evaluations; ++i, ++spent) {
       for (const Candidate* c : {&c1, &c2}) {
         if (c->score() > best.score()) {
           best = *c;
@@ -432,9 +494,7 @@ class TiagoArmIk {
     if (!start.complete) {
       start = tiago_ik_detail::solve_branch(geo_, t, start.q[0], start.branch, seed);
     }
-    const DlsConfig<S> dls{config_.dls_iterations, math::from_double<S>(0.02),
-                           math::from_double<S>(0.1), math::from_double<S>(0.2)};
-    return dls_refine(chain_, goal, start.q, dls, tol_);
+    return dls_refine(chain_, goal, start.q, dls_, tol_);
   }
 
   IkResult<S, 7> finish(const Joints& q, const math::Pose<S>& goal) const noexcept {
@@ -454,6 +514,9 @@ class TiagoArmIk {
   S warm_jump_{};
   S local_step_{};
   S range_{};
+  S rotation_tol_{};
+  S golden_ratio_{};
+  DlsConfig<S> dls_{};
 };
 
 }  // namespace teleop::kinematics

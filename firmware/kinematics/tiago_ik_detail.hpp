@@ -200,7 +200,8 @@ ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1)
   return e;
 }
 
-/// The shoulder pair (q2, q3) for one elbow angle: two solutions.
+/// The shoulder pair (q2, q3) for one elbow angle: two solutions (`only` < 2: just that
+/// one is computed, the other stays zero; the one-branch evaluations need no more).
 template <class S>
 struct ShoulderStage {
   std::array<S, 2> q2, q3;
@@ -209,33 +210,35 @@ struct ShoulderStage {
 
 template <class S>
 ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S q4,
-                                const Joints<S>& ref) noexcept {
+                                const Joints<S>& ref, std::size_t only = 2) noexcept {
   const V3<S> x4 = g.p[3] + math::axis_angle_to_matrix(g.h[3], q4) * V3<S>(g.wrist - g.p[3]);
   const V3<S> p1 = e.wrist_q1 - g.shoulder;  // rot(h2, -q2) p1 = rot(h3, q3) p2
   const V3<S> p2 = x4 - g.shoulder;
   const CirclePoints<S> c = circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
-  ShoulderStage<S> s;
+  ShoulderStage<S> s{};
   s.reach = c.reach;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     s.q2[i] = -circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
     s.q3[i] = circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
   }
   return s;
 }
 
-/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions.
+/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
+/// (`only` < 2: just that one).
 template <class S>
 struct WristStage {
   std::array<S, 2> q5, q6, q7;
 };
 
 template <class S>
-WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref) noexcept {
+WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
+                          std::size_t only = 2) noexcept {
   const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
   const CirclePoints<S> c = circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
-  WristStage<S> w;
+  WristStage<S> w{};
   const V3<S> target7 = r567 * g.v7;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     w.q5[i] = -circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
     w.q6[i] = circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
     const M3<S> r56 =
@@ -249,10 +252,9 @@ WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<
 template <class S>
 void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
   S margin = S(0);
-  c.margin = math::from_double<S>(1e9);
   for (std::size_t i = 0; i < 7; ++i) {
     c.q[i] = fit_to_limits(c.q[i], g.lo[i], g.hi[i], margin);
-    c.margin = math::min(c.margin, margin);
+    c.margin = i == 0 ? margin : math::min(c.margin, margin);
   }
   c.reach = reach;
 }
@@ -288,7 +290,8 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   const M3<S> r4 = e.r1 * math::axis_angle_to_matrix(g.h[1], sh.q2[is]) *
                    math::axis_angle_to_matrix(g.h[2], sh.q3[is]) *
                    math::axis_angle_to_matrix(g.h[3], e.q4[ie]);
-  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+  const WristStage<S> w =
+      wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref, iw_nearest != nullptr ? 2 : iw);
   if (iw_nearest != nullptr) {
     // Greedy: the wrist solution nearest the reference (each wraps into its limits first).
     S best = S(0);
@@ -315,9 +318,11 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
 /// A subtree whose first joints already fail (elbow or shoulder out of reach, q4 or q2/q3
 /// outside the limits) is not finished: its candidates keep complete = false and a score
 /// that bounds the true one from above, which is all the scan and the ranking need.
+/// Returns the number of complete candidates (the work done, in branches).
 template <class S>
-void solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<S>& ref,
-               std::array<Candidate<S>, kBranches>& out) noexcept {
+int solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<S>& ref,
+              std::array<Candidate<S>, kBranches>& out) noexcept {
+  int complete = 0;
   const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
   const auto partial = [&](std::size_t first, std::size_t stride, S margin, S reach) {
     for (std::size_t b = first; b < kBranches; b += stride) {
@@ -357,9 +362,11 @@ void solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints
         c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
         c.complete = true;
         finish(g, c, reach);
+        ++complete;
       }
     }
   }
+  return complete;
 }
 
 /// One branch at q1: what the 1-D searches evaluate.
@@ -370,7 +377,7 @@ Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, s
   const std::size_t is = (branch >> 1U) & 1U;
   const std::size_t iw = (branch >> 2U) & 1U;
   const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
-  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref, is);
   return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw);
 }
 
