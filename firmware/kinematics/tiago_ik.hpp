@@ -61,7 +61,7 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
   TiagoIkConfig c{};
   if constexpr (math::ScalarTraits<S>::kIsFixedPoint) {
     c.max_evaluations = 96;
-    c.bisection_steps = 5;
+    c.bisection_steps = 2;
     c.golden_candidates = 4;
     c.golden_steps = 10;
     c.dls_iterations = 8;
@@ -148,35 +148,10 @@ class TiagoArmIk {
     //    keeping min(band, its score). Near a limit q1 so follows the band's edge
     //    every tick instead of sticking and slipping (a stick-slip q1 made the other joints
     //    alternate).
+    Candidate found{};
     if (tracking) {
-      for (int k = 1; k <= config_.local_steps; ++k) {
-        // Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
-        // (taking the first side would let q1 zig-zag between the two band edges).
-        Candidate pulled{};
-        bool have = false;
-        S pulled_d = S(0);
-        for (const S sign : {S(1), S(-1)}) {
-          const S from = seed[0] + sign * local_step_ * S(k - 1);
-          const S q1 = seed[0] + sign * local_step_ * S(k);
-          if (q1 > geo_.hi[0] || q1 < geo_.lo[0]) {
-            continue;
-          }
-          const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
-          ++spent;
-          if (c.feasible() && max_step(c.q, seed) <= warm_jump_ &&
-              (!(c.score() < band_) || !warm.feasible())) {
-            const Candidate p = pull_toward(t, c, from, seed, spent);
-            const S d = tiago_ik_detail::distance2(p.q, seed);
-            if (!have || d < pulled_d) {
-              pulled = p;
-              pulled_d = d;
-              have = true;
-            }
-          }
-        }
-        if (have) {
-          return finish(pulled.q, goal);
-        }
+      if (local_search(t, seed, warm, spent, found)) {
+        return finish(found.q, goal);
       }
       if (warm.feasible()) {
         return finish(warm.q, goal);  // inside the band, but no step does better
@@ -186,7 +161,6 @@ class TiagoArmIk {
     // 3-4. Global scan and refinement (out of line: their tables are not on the stack
     //      while stage 5's DLS runs).
     Candidate best_any = warm;
-    Candidate found{};
     if (search(t, seed, tracking, spent, best_any, found)) {
       return finish(found.q, goal);
     }
@@ -219,10 +193,10 @@ class TiagoArmIk {
   struct Ranked {
     static constexpr std::size_t kCapacity = 16;
     std::array<S, kCapacity> score{};
-    std::array<S, kCapacity> q1{};
+    std::array<std::uint8_t, kCapacity> sample{};  ///< grid index (scan_intervals <= 128)
     std::array<std::uint8_t, kCapacity> branch{};
     std::size_t count = 0;
-    void offer(S sc, S at, std::uint8_t b) noexcept {
+    void offer(S sc, std::uint8_t at, std::uint8_t b) noexcept {
       std::size_t i = count;
       if (count == kCapacity) {
         i = kCapacity - 1;
@@ -233,15 +207,15 @@ class TiagoArmIk {
         ++count;
       }
       score[i] = sc;
-      q1[i] = at;
+      sample[i] = at;
       branch[i] = b;
       for (; i > 0 && score[i] > score[i - 1]; --i) {
         const S ts = score[i];
         score[i] = score[i - 1];
         score[i - 1] = ts;
-        const S tq = q1[i];
-        q1[i] = q1[i - 1];
-        q1[i - 1] = tq;
+        const std::uint8_t tq = sample[i];
+        sample[i] = sample[i - 1];
+        sample[i - 1] = tq;
         const std::uint8_t tb = branch[i];
         branch[i] = branch[i - 1];
         branch[i - 1] = tb;
@@ -253,12 +227,48 @@ class TiagoArmIk {
     return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
   }
 
-  /// Stages 3 and 4 (see solve): true with `found` feasible, else `best_any` is the best
-  /// candidate seen. At most config_.max_evaluations branch evaluations in all (`spent`
-  /// counts them). Out of line so that its frame is not under stage 5's.
-  [[gnu::noinline]] bool search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
-                                bool tracking, int& spent, Candidate& best_any,
-                                Candidate& found) const noexcept {
+  /// Stage 2 (see solve): true with `out` when a step of q1 qualifies. Out of line, so
+  /// its candidates are not in solve's frame under stages 3-5.
+  [[gnu::noinline]] bool local_search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
+                                      const Candidate& warm, int& spent,
+                                      Candidate& out) const noexcept {
+    for (int k = 1; k <= config_.local_steps; ++k) {
+      // Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
+      // (taking the first side would let q1 zig-zag between the two band edges).
+      Candidate pulled{};
+      bool have = false;
+      S pulled_d = S(0);
+      for (const S sign : {S(1), S(-1)}) {
+        const S from = seed[0] + sign * local_step_ * S(k - 1);
+        const S q1 = seed[0] + sign * local_step_ * S(k);
+        if (q1 > geo_.hi[0] || q1 < geo_.lo[0]) {
+          continue;
+        }
+        const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
+        ++spent;
+        if (c.feasible() && max_step(c.q, seed) <= warm_jump_ &&
+            (!(c.score() < band_) || !warm.feasible())) {
+          const Candidate p = pull_toward(t, c, from, seed, spent);
+          const S d = tiago_ik_detail::distance2(p.q, seed);
+          if (!have || d < pulled_d) {
+            pulled = p;
+            pulled_d = d;
+            have = true;
+          }
+        }
+      }
+      if (have) {
+        out = pulled;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Stage 3 (see search). Out of line: its candidates are not under stage 4's.
+  [[gnu::noinline]] bool scan(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
+                              bool tracking, int& spent, Candidate& best_any,
+                              Candidate& found) const noexcept {
     // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
     //    first). Cold: the nearest feasible branch of the first sample that has one. Warm
     //    (tracking, but the local search failed): every sample, and the feasible answer
@@ -288,7 +298,48 @@ class TiagoArmIk {
         break;
       }
     }
-    if (have_nearest) {
+    return have_nearest;
+  }
+
+  /// Stage 4's ranking (see search): the grid walked in natural order, every branch's
+  /// local maxima of the score offered to `ranked`. Out of line, like scan.
+  [[gnu::noinline]] void rank_windows(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
+                                      int& spent, Ranked& ranked) const noexcept {
+    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    const int n = config_.scan_intervals;
+    // Sample m's neighbours: window[0] holds m - 1, window[1] m, all[] m + 1.
+    using Row = std::array<S, tiago_ik_detail::kBranches>;
+    std::array<Row, 2> window{};
+    for (int k = 0; k <= n + 1; ++k) {
+      if (k <= n) {
+        if (spent >= config_.max_evaluations) {
+          break;
+        }
+        spent += 1 + tiago_ik_detail::solve_all(geo_, t, grid_q1(k), seed, all);
+      }
+      const int m = k - 1;  // the sample whose neighbours are now known
+      for (std::uint8_t b = 0; m >= 0 && b < tiago_ik_detail::kBranches; ++b) {
+        const S sc = window[1][b];
+        const bool left_ok = m == 0 || !(window[0][b] > sc);
+        const bool right_ok = m == n || !(all[b].score() > sc);
+        if (left_ok && right_ok) {
+          ranked.offer(sc, static_cast<std::uint8_t>(m), b);
+        }
+      }
+      window[0] = window[1];
+      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
+        window[1][b] = all[b].score();
+      }
+    }
+  }
+
+  /// Stages 3 and 4 (see solve): true with `found` feasible, else `best_any` is the best
+  /// candidate seen. At most config_.max_evaluations branch evaluations in all (`spent`
+  /// counts them). Out of line so that its frame is not under stage 5's.
+  [[gnu::noinline]] bool search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
+                                bool tracking, int& spent, Candidate& best_any,
+                                Candidate& found) const noexcept {
+    if (scan(t, seed, tracking, spent, best_any, found)) {
       return true;
     }
 
@@ -298,41 +349,12 @@ class TiagoArmIk {
     //    every sample's scores: that was 4 KB of stack); a budget cut leaves the maxima
     //    found so far.
     Ranked ranked{};
-    using Row = std::array<S, tiago_ik_detail::kBranches>;
-    std::array<Row, 3> window{};  // samples m - 1, m, m + 1 at [0], [1], [2]
-    for (int k = 0; k <= n + 1; ++k) {
-      if (k <= n) {
-        if (spent >= config_.max_evaluations) {
-          break;
-        }
-        spent += 1 + tiago_ik_detail::solve_all(geo_, t, grid_q1(k), seed, all);
-        window[0] = window[1];
-        window[1] = window[2];
-        for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
-          window[2][b] = all[b].score();
-        }
-      } else {
-        window[0] = window[1];
-        window[1] = window[2];
-      }
-      const int m = k - 1;  // the sample whose neighbours are now known
-      if (m < 0) {
-        continue;
-      }
-      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
-        const S sc = window[1][b];
-        const bool left_ok = m == 0 || !(window[0][b] > sc);
-        const bool right_ok = m == n || !(window[2][b] > sc);
-        if (left_ok && right_ok) {
-          ranked.offer(sc, grid_q1(m), b);
-        }
-      }
-    }
+    rank_windows(t, seed, spent, ranked);
     const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
                                    ? ranked.count
                                    : static_cast<std::size_t>(config_.golden_candidates);
     for (std::size_t i = 0; i < refine && spent < config_.max_evaluations; ++i) {
-      const Candidate c = golden_max(t, ranked.q1[i], ranked.branch[i], seed, spent);
+      const Candidate c = golden_max(t, grid_q1(ranked.sample[i]), ranked.branch[i], seed, spent);
       if (c.feasible()) {
         found = c;
         return true;
@@ -497,7 +519,8 @@ class TiagoArmIk {
     return dls_refine(chain_, goal, start.q, dls_, tol_);
   }
 
-  IkResult<S, 7> finish(const Joints& q, const math::Pose<S>& goal) const noexcept {
+  [[gnu::noinline]] IkResult<S, 7> finish(const Joints& q,
+                                          const math::Pose<S>& goal) const noexcept {
     IkResult<S, 7> r;
     r.q = q;
     pose_error(chain_, q, goal, r.position_error_m, r.orientation_error_rad);
