@@ -52,16 +52,18 @@ struct TiagoIkConfig {
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
-/// profile, docs/ik_tiago.md) the fallbacks are bounded to a tick's instruction budget: 96
-/// evaluations for the scan and refinement (about 12 coarse-to-fine samples of q1), 5
-/// bisection steps (q1 to 0.5 mrad of the band's edge), 4 x 10 golden-section steps and 8
-/// DLS iterations. float and double keep the full search.
+/// profile, docs/ik_tiago.md) the work per solve is bounded for a tick's instruction budget:
+/// 96 evaluations for the scan and refinement (about 12 coarse-to-fine samples of q1), local
+/// steps of 5 mrad without the bisection (q1 moves to the first 5 mrad step that leaves the
+/// band: 2 evaluations a tick along a limit instead of 12), 4 x 10 golden-section steps and
+/// 8 DLS iterations. float and double keep the full search.
 template <class S>
 constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
   TiagoIkConfig c{};
   if constexpr (math::ScalarTraits<S>::kIsFixedPoint) {
     c.max_evaluations = 96;
-    c.bisection_steps = 2;
+    c.bisection_steps = 0;
+    c.local_step_rad = 0.005;
     c.golden_candidates = 4;
     c.golden_steps = 10;
     c.dls_iterations = 8;

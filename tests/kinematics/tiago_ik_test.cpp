@@ -178,6 +178,38 @@ TEST(TiagoIk, RoundTrip_SolvesRandomConfigurations_WhenFloatLeftArm) {
   round_trip<float>(kLeft, scaled(20000), 1e-4, 1e-4, 0.995);
 }
 
+TEST(TiagoIk, EvaluationBudget_BoundsTheSearch_AndKeepsStatusesAndLimits) {
+  // The defaults: float/double never bind the budget; fixed point bounds its fallbacks.
+  EXPECT_GE(default_tiago_ik_config<double>().max_evaluations, 4096);
+  EXPECT_LT(default_tiago_ik_config<math::Q16_16>().max_evaluations, 200);
+  // A tiny budget: the cold scan stops after a few q1 samples, yet every answer is in the
+  // limits and has a search status; most random targets are still solved, and the
+  // unbudgeted solver solves at least as many.
+  TiagoIkConfig tight{};
+  tight.max_evaluations = 24;
+  tight.dls_iterations = 4;
+  const TiagoArmIk<double> budgeted(kTiagoSpec.arms[kRight], tight);
+  const TiagoArmIk<double> full(kTiagoSpec.arms[kRight]);
+  std::mt19937_64 rng(99);
+  int solved_budget = 0;
+  int solved_full = 0;
+  const int n = scaled(2000);
+  for (int i = 0; i < n; ++i) {
+    const auto q = random_in_limits(full.chain(), rng);
+    const auto target = full.chain().fk(q);
+    const auto rb = budgeted.solve(target, budgeted.mid_range());
+    const auto rf = full.solve(target, full.mid_range());
+    ASSERT_TRUE(budgeted.chain().within_limits(rb.q)) << i;
+    ASSERT_NE(rb.status, IkStatus::kInvalidInput) << i;
+    solved_budget += rb.status == IkStatus::kSolved ? 1 : 0;
+    solved_full += rf.status == IkStatus::kSolved ? 1 : 0;
+  }
+  EXPECT_GE(solved_full, solved_budget);
+  EXPECT_GT(solved_budget, n * 8 / 10);
+  std::printf("[ tiago budget 24 ] solved %d / %d (unbudgeted %d)\n", solved_budget, n,
+              solved_full);
+}
+
 TEST(TiagoIk, WarmSolve_ReturnsThePreviousJoints_WhenTargetIsTheirPose) {
   // A still target at q_prev's own pose gives q_prev back, unless q_prev is within the 5 mrad
   // band of a limit or the reach boundary (then q1 moves it out once: see the next test);
