@@ -67,6 +67,111 @@ TEST(Arm, ControllerMotionMovesTheHandByTheSameAmountInTheRobotFrame) {
   EXPECT_NEAR(p1.z() - p0.z(), 0.04, 2e-3);
 }
 
+TEST(Arm, AFastHandIsFollowedUnderTheVelocityLimit_NotHeldForGood) {
+  // GIVEN an engaged arm WHEN the hand flicks 15 cm in 40 ms (faster than the joints can
+  // follow) THEN the command lags under the velocity limit and then reaches the target:
+  // the lag is not mistaken for a branch switch.
+  Loop<double> loop;
+  loop.run(5);
+  loop.click_grip(kR);
+  const auto& chain = loop.core.arm(kR).ik().chain();
+  const math::Vec3<double> p0 = chain.fk(loop.last.command.arm_q_rad[kR]).translation;
+  sweep(loop, kR, -0.005, 0.005, 0.0, 20);  // REP-103 +y 0.10 m, +z 0.10 m
+  EXPECT_TRUE((loop.last.status.limits_hit & hal::kLimitJointVelocity) != 0U);
+  loop.run(1500);
+  const math::Vec3<double> p1 = chain.fk(loop.last.command.arm_q_rad[kR]).translation;
+  EXPECT_NEAR(p1.x() - p0.x(), 0.0, 2e-3);
+  EXPECT_EQ(loop.last.status.arms[kR].ik_status,
+            static_cast<std::uint8_t>(kinematics::IkStatus::kSolved));
+  EXPECT_NEAR(p1.y() - p0.y(), 0.10, 2e-3);
+  EXPECT_NEAR(p1.z() - p0.z(), 0.10, 2e-3);
+}
+
+/// A solver whose answer is a known continuous function of the target: joint 1 turns
+/// kGain rad per metre of target motion along y. It lets a test make the solution run
+/// ahead of the rate-limited command by more than the jump limit, which the real arm only
+/// does for hand motions that are hard to script.
+template <class S>
+class SteepIk {
+ public:
+  static constexpr double kGain = 14.0;  // [rad/m]
+  explicit SteepIk(const robots::ArmSpec& spec) noexcept
+      : chain_(spec), home_(home_of(spec)), y_home_(chain_.fk(home_).translation.y()) {}
+  kinematics::IkResult<S, 7> solve(const math::Pose<S>& target, const std::array<S, 7>&) const {
+    kinematics::IkResult<S, 7> r;
+    r.q = home_;
+    r.q[0] = math::clamp(home_[0] + kGain * (target.translation.y() - y_home_), chain_.lower(0),
+                         chain_.upper(0));
+    r.status = kinematics::IkStatus::kSolved;
+    return r;
+  }
+  const kinematics::ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+  static std::array<S, 7> home_of(const robots::ArmSpec&) {
+    std::array<S, 7> q{};
+    for (std::size_t j = 0; j < 7; ++j) q[j] = robots::kTiagoSpec.home_q_rad[kR][j];
+    return q;
+  }
+
+ private:
+  kinematics::ChainKinematics<S, 7> chain_;
+  std::array<S, 7> home_;
+  S y_home_;
+};
+
+TEST(Arm, ASolutionRunningAheadOfTheCommandIsFollowed_NotMistakenForABranchSwitch) {
+  // GIVEN an engaged arm WHEN the solution moves 1.4 rad in 10 ticks (the command can move
+  // 0.04 rad) THEN the command keeps moving toward it under the velocity limit and reaches
+  // it: only a discontinuity of the solution itself (> arm_max_ik_jump_rad between two
+  // answers) is held.
+  ArmController<double, SteepIk<double>> arm(robots::kTiagoSpec, kR, robots::kTiagoParams, 0.002);
+  const auto home = SteepIk<double>::home_of(robots::kTiagoSpec.arms[kR]);
+  arm.reset(home, false);
+  ArmIn<double> in;
+  in.link_alive = true;
+  in.hand.pose.valid = true;
+  in.hand.pose.tracked = true;
+  in.hand.grip = true;
+  arm.step(in);  // engage
+  in.hand.grip = false;
+  arm.step(in);
+  for (int k = 0; k < 10; ++k) {
+    in.hand.pose.pose.translation.y() -= 0.01;  // REP-103 -y: 1 cm a tick
+    arm.step(in);
+  }
+  const double goal = home[0] - SteepIk<double>::kGain * 0.1;
+  const double max_step = 1.95 * 0.002;
+  int ticks = 0;
+  double prev = arm.command()[0];
+  while (ticks < 1000 && std::abs(arm.command()[0] - goal) > 1e-12) {
+    const ArmOut<double> out = arm.step(in);
+    EXPECT_LE(std::abs(out.q_rad[0] - prev), max_step + 1e-12);
+    prev = out.q_rad[0];
+    ++ticks;
+  }
+  EXPECT_NEAR(arm.command()[0], goal, 1e-12);
+  EXPECT_LT(ticks, static_cast<int>((1.4 / max_step) + 2));
+}
+
+TEST(Arm, ADiscontinuousSolutionIsHeld) {
+  // GIVEN an engaged arm WHEN the solution jumps 1.26 rad between two consecutive answers
+  // THEN the arm holds the last valid solution and flags it.
+  ArmController<double, SteepIk<double>> arm(robots::kTiagoSpec, kR, robots::kTiagoParams, 0.002);
+  const auto home = SteepIk<double>::home_of(robots::kTiagoSpec.arms[kR]);
+  arm.reset(home, false);
+  ArmIn<double> in;
+  in.link_alive = true;
+  in.hand.pose.valid = true;
+  in.hand.pose.tracked = true;
+  in.hand.grip = true;
+  arm.step(in);
+  in.hand.grip = false;
+  arm.step(in);
+  in.hand.pose.pose.translation.y() -= 0.09;  // inside the tracking-jump limit; 1.26 rad of q1
+  const ArmOut<double> out = arm.step(in);
+  EXPECT_TRUE(out.flags.reach);
+  EXPECT_EQ(out.q_rad, home);
+}
+
 TEST(Arm, ReEngagingAfterMovingWhilePausedProducesNoJump) {
   Loop<double> loop;
   loop.run(5);
