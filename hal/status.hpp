@@ -13,7 +13,8 @@ inline constexpr std::size_t kMiniMapPoints = 72;
 enum class Proximity : std::uint8_t {
   kClear = 0,  ///< nothing within the caution distance
   kCaution = 1,
-  kRed = 2,  ///< an obstacle nearer than the red distance (0.1 m, the paper's)
+  kRed = 2,     ///< an obstacle nearer than the red distance (0.1 m, the paper's)
+  kNoScan = 3,  ///< no usable range scan: distance unknown (never shown as clear)
 };
 
 /// Limit flags raised this tick (bitmask in Status::limits_hit and TickRecord::limits_hit).
@@ -58,7 +59,7 @@ struct MiniMap {
   std::array<std::array<S, 2>, kMiniMapPoints>
       points_m{};  ///< nearest return per sector, base frame [m]
   std::uint16_t count = 0;
-  S min_distance_m = S(0);  ///< nearest return from the base footprint [m]
+  S min_distance_m = S(0);  ///< nearest return from the base footprint [m]; -1 with kNoScan
   Proximity proximity = Proximity::kClear;
 };
 

@@ -112,6 +112,9 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
     case hal::Proximity::kClear:
       cairo_set_source_rgb(cr, 0.3, 0.9, 0.4);
       break;
+    case hal::Proximity::kNoScan:
+      cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+      break;
   }
   for (std::size_t i = 0; i < m.count && i < m.points_m.size(); ++i) {
     const double x = m.points_m[i][0];
@@ -143,6 +146,7 @@ std::vector<std::string> warnings(const hal::Status<double>& s) {
     w.emplace_back("ARM JOINT LIMIT");
   if ((l & hal::kLimitTorso) != 0U) w.emplace_back("TORSO AT LIMIT");
   if (s.minimap.proximity == hal::Proximity::kRed) w.emplace_back("OBSTACLE < 0.1 m");
+  if (s.minimap.proximity == hal::Proximity::kNoScan) w.emplace_back("NO LIDAR SCAN");
   return w;
 }
 }  // namespace

@@ -86,8 +86,16 @@ class MiniMapBuilder {
         ++map_.count;
       }
     }
+    // No usable scan (none delivered yet, no rays, or geometry that cannot be placed): the
+    // distance is unknown. It is reported as -1 with kNoScan, neither "clear" (unsafe) nor
+    // "0 m" (which the measures would count as touching an obstacle on every tick).
+    if (n == 0U || !(S(0) < scan.range_max_m)) {
+      map_.min_distance_m = S(-1);
+      map_.proximity = hal::Proximity::kNoScan;
+      return;
+    }
     // No return at all: report the scan's range as the distance (nothing in sight).
-    const S d = any ? nearest - footprint_ : (geometry_ok ? scan.range_max_m : S(0));
+    const S d = any ? nearest - footprint_ : scan.range_max_m;
     map_.min_distance_m = math::max(d, S(0));
     map_.proximity = map_.min_distance_m < red_       ? hal::Proximity::kRed
                      : map_.min_distance_m < caution_ ? hal::Proximity::kCaution

@@ -54,7 +54,7 @@ template <class S>
 bool status_in_range(const hal::Status<S>& s) noexcept {
   bool ok = s.minimap.count <= hal::kMiniMapPoints &&
             static_cast<std::uint8_t>(s.minimap.proximity) <=
-                static_cast<std::uint8_t>(hal::Proximity::kRed) &&
+                static_cast<std::uint8_t>(hal::Proximity::kNoScan) &&
             magnitude_ok(wire(s.torso_lift_m)) && in_range(wire(s.torso_fraction), 0.0F, 1.0F) &&
             in_range(wire(s.remaining_s), 0.0F, kMaxStatusMagnitude) &&
             magnitude_ok(wire(s.minimap.min_distance_m));
@@ -135,7 +135,7 @@ DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noe
   const float remaining = get_f32(in, kOffRemaining);
   const float min_distance = get_f32(in, kOffMinDistance);
   bool ok = (flags & ~kFlagsMask) == 0 &&
-            proximity <= static_cast<std::uint8_t>(hal::Proximity::kRed) &&
+            proximity <= static_cast<std::uint8_t>(hal::Proximity::kNoScan) &&
             count <= hal::kMiniMapPoints && magnitude_ok(lift) && in_range(fraction, 0.0F, 1.0F) &&
             in_range(remaining, 0.0F, kMaxStatusMagnitude) && magnitude_ok(min_distance);
   for (std::size_t side = 0; ok && side < 2; ++side) {

@@ -128,6 +128,24 @@ TEST(Status, CountdownWhenTheTaskHasATimeLimit) {
   EXPECT_FALSE(none.tick().status.has_time_limit);
 }
 
+TEST(Status, MiniMapWithoutAScanSaysSo_NotClearAndNotZeroMetres) {
+  // GIVEN a robot state with no rays in the scan THEN the distance is unknown: -1 with
+  // kNoScan, so neither the GUI shows "clear" nor the measures count a contact.
+  Loop<double> loop(0.0);
+  ASSERT_EQ(loop.state.scan.count, 0);
+  auto out = loop.tick();
+  EXPECT_EQ(out.status.minimap.proximity, hal::Proximity::kNoScan);
+  EXPECT_EQ(out.status.minimap.min_distance_m, -1.0);
+  EXPECT_EQ(out.record.min_obstacle_m, -1.0);
+  EXPECT_EQ(out.status.minimap.count, 0);
+  // Nor is a scan whose range is not positive (never filled in by the HAL).
+  loop.state.scan.count = 360;
+  loop.state.scan.range_max_m = 0.0;
+  loop.state.scan.sequence = 1;
+  out = loop.tick();
+  EXPECT_EQ(out.status.minimap.proximity, hal::Proximity::kNoScan);
+}
+
 TEST(Status, MiniMapKeepsTheNearestReturnPerSectorAndTurnsRedUnderTenCentimetres) {
   Loop<double> loop(0.0);
   auto& scan = loop.state.scan;

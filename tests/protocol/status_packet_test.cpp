@@ -126,7 +126,7 @@ TEST(StatusPacket, Encode_TooShortAndBadValues) {
   s.minimap.points_m[4][1] = std::numeric_limits<double>::infinity();
   expect_bad(s, "inf point");
   s = sample_status<double>();
-  s.minimap.proximity = static_cast<hal::Proximity>(3);
+  s.minimap.proximity = static_cast<hal::Proximity>(4);
   expect_bad(s, "proximity");
 }
 
@@ -168,7 +168,7 @@ TEST(StatusPacket, Decode_BadValue_EachCheck) {
   expect_bad([&](Buffer& b) { put_f32(b, 32, -0.5F); }, "fraction < 0");
   expect_bad([&](Buffer& b) { put_f32(b, 36, -1.0F); }, "remaining < 0");
   expect_bad([](Buffer& b) { b[48] = 0x04; }, "flag bit 2");
-  expect_bad([](Buffer& b) { b[49] = 3; }, "proximity 3");
+  expect_bad([](Buffer& b) { b[49] = 4; }, "proximity 4");
   expect_bad([](Buffer& b) { put_u16(b, 50, 73); }, "count 73");
   expect_bad([&](Buffer& b) { put_f32(b, 52, nan); }, "nan min distance");
   expect_bad([&](Buffer& b) { put_f32(b, 56 + 8, nan); }, "nan point in use");
