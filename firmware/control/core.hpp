@@ -182,10 +182,9 @@ class Core {
     bi.hold = !pads_valid;
     if (kParams.assist.base_yaw_at_head_pan_limit && (head.limits & hal::kLimitHeadPan) != 0U) {
       // Turn toward where the operator looks: the pan the head cannot follow.
-      const S beyond =
-          head.pan_unclamped_rad - math::clamp(head.pan_unclamped_rad,
-                                               math::from_double<S>(kSpec.head.pan_lower_rad),
-                                               math::from_double<S>(kSpec.head.pan_upper_rad));
+      constexpr S kPanLo = math::from_double<S>(kSpec.head.pan_lower_rad);
+      constexpr S kPanHi = math::from_double<S>(kSpec.head.pan_upper_rad);
+      const S beyond = head.pan_unclamped_rad - math::clamp(head.pan_unclamped_rad, kPanLo, kPanHi);
       bi.extra_yaw_radps = pan_yaw_gain_ * beyond;
     }
     const BaseOut<S> base = base_.step(bi);
@@ -200,10 +199,19 @@ class Core {
     out.status.torso_fraction = S(0) < range ? (torso.lift_m - torso_.lift_min()) / range : S(0);
     out.status.damping_active = damping;
     out.status.minimap = mm;
-    out.status.has_time_limit = config_.time_limit_s > 0.0;
-    if (out.status.has_time_limit) {
-      const double remaining = config_.time_limit_s - static_cast<double>(tick_) * kPeriodS;
-      out.status.remaining_s = math::from_double<S>(remaining > 0.0 ? remaining : 0.0);
+    out.status.has_time_limit = has_time_limit_;
+    if (has_time_limit_) {
+      if constexpr (math::ScalarTraits<S>::kIsFixedPoint) {
+        // In ticks (converted once): no double arithmetic in a fixed-point tick.
+        constexpr S kPeriod = math::from_double<S>(kPeriodS);
+        constexpr S kPeriod4096 = math::from_double<S>(kPeriodS * 4096.0);
+        const std::uint32_t ticks_left = limit_ticks_ > tick_ ? limit_ticks_ - tick_ : 0U;
+        out.status.remaining_s = S(static_cast<int>(ticks_left / 4096U)) * kPeriod4096 +
+                                 S(static_cast<int>(ticks_left % 4096U)) * kPeriod;
+      } else {
+        const double remaining = config_.time_limit_s - static_cast<double>(tick_) * kPeriodS;
+        out.status.remaining_s = math::from_double<S>(remaining > 0.0 ? remaining : 0.0);
+      }
     }
     out.status.limits_hit = limits;
     out.status.input_flags = input_flags;
@@ -239,7 +247,7 @@ class Core {
     last_sequence_ = in.sequence;
     head_.reset(state.head_pan_tilt_rad);
     for (std::size_t i = 0; i < 2; ++i) {
-      const S half_open = math::from_double<S>(kSpec.gripper.max_opening_m * 0.5);
+      constexpr S half_open = math::from_double<S>(kSpec.gripper.max_opening_m * 0.5);
       arms_[i].reset(state.arm_q_rad[i], state.gripper_opening_m[i] < half_open);
       prev_command_.arm_q_rad[i] = arms_[i].command();
     }
@@ -259,8 +267,8 @@ class Core {
         const MappedPose<S>& p = m.hands[i].pose;
         // After a gap longer than the timeout the motion between samples is no speed.
         if (p.usable() && speed_ref_valid_[i] && ticks_since_speed_sample_ <= kTimeoutTicks) {
-          const S dt =
-              math::from_double<S>(kPeriodS) * S(static_cast<int>(ticks_since_speed_sample_));
+          constexpr S kPeriod = math::from_double<S>(kPeriodS);
+          const S dt = kPeriod * S(static_cast<int>(ticks_since_speed_sample_));
           hand_speed_[i] = math::norm(math::Vec3<S>(p.pose.translation - speed_ref_[i])) / dt;
         } else {
           hand_speed_[i] = S(0);
@@ -297,6 +305,10 @@ class Core {
   std::array<bool, 2> speed_ref_valid_{};
   std::array<S, 2> hand_speed_{};
   std::uint32_t ticks_since_speed_sample_ = 0;
+  // The countdown, converted once (config_ is initialised first).
+  bool has_time_limit_ = config_.time_limit_s > 0.0;
+  std::uint32_t limit_ticks_ =
+      has_time_limit_ ? static_cast<std::uint32_t>(config_.time_limit_s / kPeriodS + 0.5) : 0U;
 };
 
 }  // namespace teleop::control

@@ -62,7 +62,7 @@ class MiniMapBuilder {
         const S a = math::wrap_angle(scan.angle_min_rad +
                                      S(static_cast<int>(i)) * scan.angle_increment_rad);
         const S fk = math::floor((a + math::pi<S>()) / sector);
-        int k = static_cast<int>(math::to_double(fk));
+        int k = static_cast<int>(fk);  // integral already; no double in a fixed-point tick
         k = k < 0 ? 0 : (k >= static_cast<int>(kSectors) ? static_cast<int>(kSectors) - 1 : k);
         const auto uk = static_cast<std::size_t>(k);
         if (!hit[uk] || r < best[uk]) {

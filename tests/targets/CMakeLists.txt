@@ -56,3 +56,14 @@ if(QEMU_SYSTEM_ARM)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_image.cmake)
   set_tests_properties(trace_image_runs_under_qemu PROPERTIES TIMEOUT 120)
 endif()
+
+# No software double arithmetic reachable from Core::step (the M3 has no FPU: every
+# run-time Fixed(double) is a libgcc call; constants are converted at construction). Walks
+# the image's direct call graph from its disassembly (soft_double_reach.py, docs/targets.md).
+find_program(PYTHON3_FOR_TESTS python3)
+if(PYTHON3_FOR_TESTS AND CMAKE_OBJDUMP)
+  add_test(NAME no_soft_double_reachable_from_step
+           COMMAND ${PYTHON3_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/soft_double_reach.py
+                   --elf $<TARGET_FILE:trace_image> --objdump ${CMAKE_OBJDUMP})
+  set_tests_properties(no_soft_double_reachable_from_step PROPERTIES TIMEOUT 60)
+endif()
