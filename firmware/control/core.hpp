@@ -15,6 +15,7 @@
 #include "firmware/control/minimap.hpp"
 #include "firmware/control/pad_mapping.hpp"
 #include "firmware/control/torso_control.hpp"
+#include "firmware/math/rounding.hpp"
 #include "firmware/measures/activity.hpp"
 #include "hal/command.hpp"
 #include "hal/operator_input.hpp"
@@ -43,7 +44,7 @@ class Core {
   static constexpr double kPeriodS = 1.0 / kParams.tick_rate_hz;
   /// Ticks without a new sample before the link counts as lost (100 ms at 500 Hz = 50).
   static constexpr std::uint32_t kTimeoutTicks =
-      static_cast<std::uint32_t>(kParams.input_timeout_s * kParams.tick_rate_hz + 0.5);
+      math::round_to_u32(kParams.input_timeout_s * kParams.tick_rate_hz);
 
   explicit Core(const CoreConfig& config = {}) noexcept
       : config_(config),
@@ -308,7 +309,7 @@ class Core {
   // The countdown, converted once (config_ is initialised first).
   bool has_time_limit_ = config_.time_limit_s > 0.0;
   std::uint32_t limit_ticks_ =
-      has_time_limit_ ? static_cast<std::uint32_t>(config_.time_limit_s / kPeriodS + 0.5) : 0U;
+      has_time_limit_ ? math::round_to_u32(config_.time_limit_s / kPeriodS) : 0U;
 };
 
 }  // namespace teleop::control

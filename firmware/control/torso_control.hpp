@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "firmware/control/pad_mapping.hpp"
+#include "firmware/math/rounding.hpp"
 #include "firmware/robots/robot_spec.hpp"
 #include "hal/status.hpp"
 
@@ -35,9 +36,8 @@ class TorsoController {
         hi_(math::from_double<S>(spec.lift_max_m)),
         step_(math::from_double<S>(step_m)),
         max_step_(math::from_double<S>(spec.max_speed_mps * period_s)),
-        repeat_ticks_(repeat_interval_s > 0.0
-                          ? static_cast<std::uint32_t>(repeat_interval_s / period_s + 0.5)
-                          : 0U) {}
+        repeat_ticks_(repeat_interval_s > 0.0 ? math::round_to_u32(repeat_interval_s / period_s)
+                                              : 0U) {}
 
   void reset(S measured_lift_m) noexcept {
     cmd_ = has_lift_ ? math::clamp(measured_lift_m, lo_, hi_) : S(0);

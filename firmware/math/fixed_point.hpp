@@ -163,7 +163,9 @@ class Fixed {
   constexpr Fixed& operator/=(Fixed b) noexcept { return *this = *this / b; }
 
   /// Ordering and equality are those of the raw values.
-  constexpr auto operator<=>(const Fixed&) const noexcept = default;
+  // clang-tidy 14 false positive on a defaulted <=> (the 0 of its synthesised comparison).
+  constexpr auto operator<=>(const Fixed&) const noexcept =
+      default;  // NOLINT(modernize-use-nullptr)
   constexpr bool operator==(const Fixed&) const noexcept = default;
 
  private:

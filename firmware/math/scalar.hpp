@@ -92,7 +92,7 @@ template <class S>
 struct ScalarTraits {
   static constexpr bool kIsFixedPoint = false;
   /// Smallest meaningful difference near 1.
-  static constexpr double kEpsilon = std::numeric_limits<S>::epsilon();
+  static constexpr double kEpsilon = static_cast<double>(std::numeric_limits<S>::epsilon());
 };
 
 }  // namespace teleop::math
