@@ -98,7 +98,7 @@ void ObjectWorld::update(RobotPlant& plant, const hal::Command<double>& cmd, dou
 }
 
 void ObjectWorld::try_grasp(RobotPlant& plant, std::size_t side) {
-  const Pose3 g = plant.gripper_pose(side);
+  const Pose3& g = plant.gripper_pose(side);
   double best = std::numeric_limits<double>::infinity();
   int best_i = -1;
   for (std::size_t i = 0; i < objects_.size(); ++i) {
@@ -133,8 +133,7 @@ void ObjectWorld::try_grasp(RobotPlant& plant, std::size_t side) {
 
 void ObjectWorld::follow_holders(const RobotPlant& plant) {
   const std::array<Pose3, 2> g{plant.gripper_pose(0), plant.gripper_pose(1)};
-  for (std::size_t i = 0; i < objects_.size(); ++i) {
-    ObjectState& o = objects_[i];
+  for (auto& o : objects_) {
     if (o.where != Where::kHeld) {
       continue;
     }
@@ -234,8 +233,7 @@ void ObjectWorld::check_knocks(const RobotPlant& plant) {
   const Vec3 base_p(base.x_m, base.y_m, 0.0);
   const double base_speed = std::hypot(base.vx_mps, base.vy_mps);
   const double footprint = plant.spec().base.footprint_radius_m;
-  for (std::size_t i = 0; i < objects_.size(); ++i) {
-    ObjectState& o = objects_[i];
+  for (auto& o : objects_) {
     if (o.where == Where::kHeld || o.where == Where::kKnocked || o.where == Where::kInBasket) {
       continue;
     }

@@ -195,7 +195,7 @@ class ReachAction final : public Action {
 
 class RotateAction final : public Action {
  public:
-  RotateAction(std::size_t side, Vec3 axis, double angle, double rate, TargetFn hold,
+  RotateAction(std::size_t side, const Vec3& axis, double angle, double rate, TargetFn hold,
                std::function<bool(const Observation&)> until)
       : side_(side),
         axis_(axis.normalized()),
@@ -424,7 +424,7 @@ ActionPtr pause_arm(std::size_t side) {
 ActionPtr reach(std::size_t side, TargetFn target, bool fine) {
   return std::make_unique<ReachAction>(side, std::move(target), fine);
 }
-ActionPtr rotate_hand(std::size_t side, Vec3 axis_base, double angle_rad, double rate_radps,
+ActionPtr rotate_hand(std::size_t side, const Vec3& axis_base, double angle_rad, double rate_radps,
                       TargetFn hold, std::function<bool(const Observation&)> until) {
   return std::make_unique<RotateAction>(side, axis_base, angle_rad, rate_radps, std::move(hold),
                                         std::move(until));
@@ -451,11 +451,11 @@ ActionPtr home_arm(std::size_t side) {
   return std::make_unique<HomeAction>(side);
 }
 
-TargetFn point(Vec3 world) {
+TargetFn point(const Vec3& world) {
   return [world](const Observation&) { return world; };
 }
 
-TargetFn object_point(std::string name, Vec3 offset, std::size_t handle) {
+TargetFn object_point(std::string name, const Vec3& offset, std::size_t handle) {
   return [name = std::move(name), offset, handle](const Observation& obs) {
     const ObjectState* o = obs.objects->find(name);
     if (o == nullptr) {

@@ -134,19 +134,36 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
 std::vector<std::string> warnings(const hal::Status<double>& s) {
   std::vector<std::string> w;
   const std::uint32_t l = s.limits_hit;
-  if ((s.input_flags & hal::kInputLost) != 0U) w.emplace_back("INPUT LOST - base stopped");
-  if ((s.input_flags & (hal::kInputTrackingLostLeft | hal::kInputTrackingLostRight)) != 0U)
+  if ((s.input_flags & hal::kInputLost) != 0U) {
+    w.emplace_back("INPUT LOST - base stopped");
+  }
+  if ((s.input_flags & (hal::kInputTrackingLostLeft | hal::kInputTrackingLostRight)) != 0U) {
     w.emplace_back("CONTROLLER TRACKING LOST");
-  if (s.damping_active) w.emplace_back("BASE SLOWED (x0.5)");
-  if ((l & hal::kLimitHeadPan) != 0U) w.emplace_back("HEAD PAN LIMIT");
-  if ((l & hal::kLimitHeadTilt) != 0U) w.emplace_back("HEAD TILT LIMIT");
-  if ((l & (hal::kLimitLeftArmReach | hal::kLimitRightArmReach)) != 0U)
+  }
+  if (s.damping_active) {
+    w.emplace_back("BASE SLOWED (x0.5)");
+  }
+  if ((l & hal::kLimitHeadPan) != 0U) {
+    w.emplace_back("HEAD PAN LIMIT");
+  }
+  if ((l & hal::kLimitHeadTilt) != 0U) {
+    w.emplace_back("HEAD TILT LIMIT");
+  }
+  if ((l & (hal::kLimitLeftArmReach | hal::kLimitRightArmReach)) != 0U) {
     w.emplace_back("ARM CANNOT REACH");
-  if ((l & (hal::kLimitLeftArmJoint | hal::kLimitRightArmJoint)) != 0U)
+  }
+  if ((l & (hal::kLimitLeftArmJoint | hal::kLimitRightArmJoint)) != 0U) {
     w.emplace_back("ARM JOINT LIMIT");
-  if ((l & hal::kLimitTorso) != 0U) w.emplace_back("TORSO AT LIMIT");
-  if (s.minimap.proximity == hal::Proximity::kRed) w.emplace_back("OBSTACLE < 0.1 m");
-  if (s.minimap.proximity == hal::Proximity::kNoScan) w.emplace_back("NO LIDAR SCAN");
+  }
+  if ((l & hal::kLimitTorso) != 0U) {
+    w.emplace_back("TORSO AT LIMIT");
+  }
+  if (s.minimap.proximity == hal::Proximity::kRed) {
+    w.emplace_back("OBSTACLE < 0.1 m");
+  }
+  if (s.minimap.proximity == hal::Proximity::kNoScan) {
+    w.emplace_back("NO LIDAR SCAN");
+  }
   return w;
 }
 }  // namespace

@@ -35,7 +35,7 @@ inline ObjectSpec item(std::string name, double x, double y, double surface_m, d
 }
 
 /// A point fixed the first time it is asked for: "lift from where it is now".
-inline TargetFn from_object_once(std::string name, Vec3 offset) {
+inline TargetFn from_object_once(std::string name, const Vec3& offset) {
   auto fixed = std::make_shared<std::optional<Vec3>>();
   TargetFn live = object_point(std::move(name), offset);
   return [fixed, live](const Observation& obs) {
@@ -47,7 +47,7 @@ inline TargetFn from_object_once(std::string name, Vec3 offset) {
 }
 
 /// Where gripper `side` must be so that the object it holds has its centre at `centre`.
-inline TargetFn carry_to(std::size_t side, std::string name, Vec3 centre) {
+inline TargetFn carry_to(std::size_t side, std::string name, const Vec3& centre) {
   return [side, name = std::move(name), centre](const Observation& obs) {
     const ObjectState* o = obs.objects->find(name);
     const Vec3 g = obs.plant->gripper_pose(side).translation;
@@ -67,7 +67,7 @@ inline TargetFn hand_here(std::size_t side) {
 }
 
 /// The hand's position when first asked for, moved by `offset` [m]: "lift the hand away".
-inline TargetFn hand_offset_once(std::size_t side, Vec3 offset) {
+inline TargetFn hand_offset_once(std::size_t side, const Vec3& offset) {
   auto fixed = std::make_shared<std::optional<Vec3>>();
   return [fixed, side, offset](const Observation& obs) {
     if (!fixed->has_value()) {
@@ -92,7 +92,7 @@ inline TargetFn pour_over(std::size_t side, std::string bottle, std::string mug,
   return [side, bottle = std::move(bottle), mug = std::move(mug), above_m](const Observation& obs) {
     const ObjectState* b = obs.objects->find(bottle);
     const ObjectState* m = obs.objects->find(mug);
-    const Vec3 g = obs.plant->gripper_pose(side).translation;
+    Vec3 g = obs.plant->gripper_pose(side).translation;  // not const: returned by move
     if (b == nullptr || m == nullptr) {
       return g;
     }
@@ -122,7 +122,7 @@ inline void pick(Plan& plan, std::size_t side, const std::string& name, double l
 
 /// The phases of placing what `side` holds with its centre at `centre`: carry above, lower,
 /// open, move away upward.
-inline void place(Plan& plan, std::size_t side, const std::string& name, Vec3 centre,
+inline void place(Plan& plan, std::size_t side, const std::string& name, const Vec3& centre,
                   double above_m = 0.10) {
   Phase carry;
   carry.push_back(look_at(point(centre)));

@@ -33,8 +33,8 @@ void pick_both(Plan& p, const std::string& left_obj, const std::string& right_ob
 }
 
 /// Places both held objects with their centres at the given points.
-void place_both(Plan& p, const std::string& left_obj, Vec3 left_at, const std::string& right_obj,
-                Vec3 right_at) {
+void place_both(Plan& p, const std::string& left_obj, const Vec3& left_at,
+                const std::string& right_obj, const Vec3& right_at) {
   p.push_back(phase(look_at(point(0.5 * (left_at + right_at))),
                     reach(kL, carry_to(kL, left_obj, left_at + Vec3(0, 0, 0.08))),
                     reach(kR, carry_to(kR, right_obj, right_at + Vec3(0, 0, 0.08)))));

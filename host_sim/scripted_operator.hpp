@@ -56,7 +56,7 @@ ActionPtr pause_arm(std::size_t side);
 ActionPtr reach(std::size_t side, TargetFn target, bool fine = false);
 /// Turns the hand about a base-frame axis by `angle_rad` at `rate_radps`, holding the hand
 /// at `hold` meanwhile (e.g. the bottle's mouth over the mug); `until` may end it early.
-ActionPtr rotate_hand(std::size_t side, Vec3 axis_base, double angle_rad, double rate_radps,
+ActionPtr rotate_hand(std::size_t side, const Vec3& axis_base, double angle_rad, double rate_radps,
                       TargetFn hold, std::function<bool(const Observation&)> until = {});
 ActionPtr grip(std::size_t side, bool closed);
 ActionPtr drive(double x_m, double y_m, double yaw_rad);
@@ -68,9 +68,9 @@ ActionPtr converse(double min_s, double max_s);
 ActionPtr home_arm(std::size_t side);
 
 /// Targets.
-TargetFn point(Vec3 world);
+TargetFn point(const Vec3& world);
 /// The object's grasp point (handle `handle`, or its centre) plus a world offset [m].
-TargetFn object_point(std::string name, Vec3 offset = Vec3::Zero(), std::size_t handle = 0);
+TargetFn object_point(std::string name, const Vec3& offset = Vec3::Zero(), std::size_t handle = 0);
 
 class ScriptedOperator final : public Operator {
  public:
