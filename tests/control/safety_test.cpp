@@ -64,6 +64,7 @@ TEST(Safety, InvalidHandPoseHoldsThatArmAndRaisesItsFlag) {
     const auto held = loop.last.command;
     auto& pose = loop.in.hands[kL].pose.pose;
     if (field < 3) {
+      // NOLINTNEXTLINE(bugprone-narrowing-conversions): clang-tidy 14 false positive on infinity
       pose.position_m[static_cast<std::size_t>(field)] = field == 1 ? kInf : kNaN;
     } else {
       pose.orientation_wxyz[static_cast<std::size_t>(field - 3)] = field == 6 ? 0.5 : kNaN;

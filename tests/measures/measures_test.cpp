@@ -226,6 +226,7 @@ TEST(Measures, LongRun_FloatScalar_ExactTimes) {
   const Measures m = acc.result();
   const double period = static_cast<double>(0.002F);
   EXPECT_EQ(m.ticks, n);
+  // NOLINTNEXTLINE(bugprone-integer-division): a tick count, rounded up on purpose
   EXPECT_DOUBLE_EQ(m.base_arm_s, static_cast<double>((n + 2) / 3) * period);
   EXPECT_NEAR(m.input_speed_mean_mps, 0.2, 1e-6);
   EXPECT_EQ(m.discontinuation_episodes, n / 3);
