@@ -78,7 +78,6 @@ class ArmController {
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
       q_[j] = math::clamp(measured[j], ik_.chain().lower(j), ik_.chain().upper(j));
     }
-    q_ik_ = q_;
     gripper_closed_ = gripper_closed;
     engaged_ = false;
     homing_ = false;
@@ -140,10 +139,8 @@ class ArmController {
         homing_ = false;
         origin_c_ = h.pose.pose;
         origin_e_ = ik_.chain().fk(q_);
-        q_ik_ = q_;
       } else if (engaged_) {
         track(h.pose.pose, out);
-        follow(out);
       }
       if (engaged_) {
         gripper_closed_ = h.trigger;  // while paused the gripper keeps its state
@@ -198,43 +195,33 @@ class ArmController {
     math::Pose<S> target;
     target.translation = origin_e_.translation + torso_rot_.transpose() * dp_base;
     target.rotation = torso_rot_.transpose() * dr_base * torso_rot_ * origin_e_.rotation;
-    // The solver is seeded with, and its answer compared against, the last accepted IK
-    // solution rather than the rate-limited command: a jump test against the command would
-    // hold the arm for good whenever a fast hand lets the command lag by more than
-    // ik_jump_, while against the solution it rejects only real discontinuities (branch
-    // switches). follow() then closes the lag under the joint velocity limits.
-    const auto r = ik_.solve(target, q_ik_);
+    const auto r = ik_.solve(target, q_);
     out.ik_status = r.status;
     if (r.status == kinematics::IkStatus::kInvalidInput) {
       out.flags.reach = true;
       return;
     }
     if (r.status != kinematics::IkStatus::kSolved) {
-      // Out of reach: take the solver's nearest pose only while it brings the hand closer
-      // than the current solution does, so that a target beyond reach gives a still arm,
+      // Out of reach: follow the solver's nearest pose only while it brings the hand closer
+      // than the current command does, so that a target beyond reach gives a still arm,
       // never one that chatters between nearest-pose answers.
       out.flags.reach = true;
       S now_p = S(0);
       S now_o = S(0);
-      kinematics::pose_error(ik_.chain(), q_ik_, target, now_p, now_o);
-      if (!(r.position_error_m + reach_weight_ * r.orientation_error_rad <
-            now_p + reach_weight_ * now_o)) {
+      kinematics::pose_error(ik_.chain(), q_, target, now_p, now_o);
+      const S w = math::from_double<S>(0.1);  // 0.1 m per rad
+      if (!(r.position_error_m + w * r.orientation_error_rad < now_p + w * now_o)) {
         return;
       }
     }
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
-      if (ik_jump_ < math::abs(r.q[j] - q_ik_[j]) || !math::isfinite(r.q[j])) {
+      if (ik_jump_ < math::abs(r.q[j] - q_[j]) || !math::isfinite(r.q[j])) {
         out.flags.reach = true;  // a branch switch: hold the last valid solution
         return;
       }
     }
-    q_ik_ = r.q;
-  }
-
-  /// Moves the command toward the accepted IK solution under the per-joint velocity limits.
-  void follow(ArmOut<S>& out) noexcept {
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
-      const S d = q_ik_[j] - q_[j];
+      const S d = r.q[j] - q_[j];
       const S dc = math::clamp(d, -max_step_[j], max_step_[j]);
       if (dc != d) {
         out.flags.velocity = true;
@@ -266,14 +253,12 @@ class ArmController {
   bool hold_mode_;
   bool forward_extension_;
   S scale_, jump_m_, ik_jump_, delta_arm_, limit_margin_;
-  S reach_weight_ = math::from_double<S>(0.1);  ///< 0.1 m of error per rad when comparing poses
-  math::Vec3<S> mount_;                         ///< arm_1 origin in the torso link [m]
-  math::Mat3<S> torso_rot_;                     ///< torso link rotation in the base frame
-  ArmJoints<S> max_step_{};                     ///< [rad] per tick
+  math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
+  math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
+  ArmJoints<S> max_step_{};  ///< [rad] per tick
   ArmJoints<S> home_step_{};
   ArmJoints<S> home_{};
   ArmJoints<S> q_{};
-  ArmJoints<S> q_ik_{};  ///< last accepted IK solution; q_ follows it under the velocity limits
   bool gripper_closed_ = false;
   bool engaged_ = false;
   bool homing_ = false;
