@@ -19,11 +19,13 @@ set(TELEOP_BOARD ${TELEOP_BOARD} CACHE STRING "QEMU board the image and linker s
 #  -ffunction-sections/-fdata-sections + --gc-sections: unused template instantiations go.
 #  -fno-threadsafe-statics: one thread, and no __cxa_guard_* from libsupc++.
 #  -fno-use-cxa-atexit: no destructor registration (an image never returns from main).
+#  -Wno-psabi: silences GCC's note that passing a small trivial class (math::Fixed) in a
+#   register changed in GCC 7.1; every object here is built by the one compiler.
 #  -fstack-usage -fcallgraph-info=su: per-function stack and the call graph for
 #   tools/stack-usage (one .su and one .ci beside every object file).
 set(CMAKE_C_FLAGS_INIT "${TELEOP_CPU_FLAGS} -ffunction-sections -fdata-sections")
 set(CMAKE_CXX_FLAGS_INIT
-    "${TELEOP_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit -fstack-usage -fcallgraph-info=su")
+    "${TELEOP_CPU_FLAGS} -ffunction-sections -fdata-sections -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit -Wno-psabi -fstack-usage -fcallgraph-info=su")
 # -nostartfiles: our own startup (hal/bare_metal/startup.cpp) replaces crt0, whose
 # _start would pull in newlib's atexit machinery. -nostdlib: only what we name is linked
 # (libc for memcpy/memset, libm for float math, libgcc for soft-float and division), so

@@ -155,7 +155,14 @@ class ArmController {
     out.gripper_closed = gripper_closed_;
     out.engaged = engaged_;
     out.homing = homing_;
-    out.extension_m = extension(q_);
+    // An arm that did not move keeps its extension (most ticks of a paused or still arm):
+    // one forward kinematics pass less.
+    if (!has_extension_ || q_ != extension_q_) {
+      extension_q_ = q_;
+      extension_m_ = extension(q_);
+      has_extension_ = true;
+    }
+    out.extension_m = extension_m_;
     out.flags.extension = delta_arm_ < out.extension_m;
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
       if (!(ik_.chain().lower(j) + limit_margin_ < q_[j]) ||
@@ -169,7 +176,7 @@ class ArmController {
   /// Arm extension [m] of joints q: from the arm_1 mount to the grasping point, Euclidean
   /// or its forward (torso +x) component, as the profile says.
   S extension(const ArmJoints<S>& q) const noexcept {
-    const math::Vec3<S> d = ik_.chain().fk(q).translation - mount_;
+    const math::Vec3<S> d = ik_.chain().position(q) - mount_;
     return forward_extension_ ? d.x() : math::norm(d);
   }
 
@@ -193,8 +200,14 @@ class ArmController {
     const math::Vec3<S> dp_base = (c.translation - origin_c_.translation) * scale_;
     const math::Mat3<S> dr_base = c.rotation * origin_c_.rotation.transpose();
     math::Pose<S> target;
-    target.translation = origin_e_.translation + torso_rot_.transpose() * dp_base;
-    target.rotation = torso_rot_.transpose() * dr_base * torso_rot_ * origin_e_.rotation;
+    if (torso_identity_) {
+      // The same bits as the general form (an exact identity), three products fewer.
+      target.translation = origin_e_.translation + dp_base;
+      target.rotation = dr_base * origin_e_.rotation;
+    } else {
+      target.translation = origin_e_.translation + torso_rot_.transpose() * dp_base;
+      target.rotation = torso_rot_.transpose() * dr_base * torso_rot_ * origin_e_.rotation;
+    }
     const auto r = ik_.solve(target, q_);
     out.ik_status = r.status;
     if (r.status == kinematics::IkStatus::kInvalidInput) {
@@ -255,6 +268,10 @@ class ArmController {
   S scale_, jump_m_, ik_jump_, delta_arm_, limit_margin_;
   math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
   math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
+  /// torso_rot_ is exactly the identity (TIAGo) and S is fixed point: track skips it
+  /// (floating point keeps the general form, whose bits the golden traces hold).
+  bool torso_identity_ =
+      math::ScalarTraits<S>::kIsFixedPoint && torso_rot_ == math::Mat3<S>::Identity();
   ArmJoints<S> max_step_{};  ///< [rad] per tick
   ArmJoints<S> home_step_{};
   ArmJoints<S> home_{};
@@ -269,6 +286,9 @@ class ArmController {
   math::Vec3<S> last_p_ = math::Vec3<S>::Zero();
   math::Pose<S> origin_c_{};
   math::Pose<S> origin_e_{};
+  bool has_extension_ = false;
+  ArmJoints<S> extension_q_{};  ///< the joints extension_m_ belongs to
+  S extension_m_{};
 };
 
 }  // namespace teleop::control

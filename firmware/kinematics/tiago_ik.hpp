@@ -497,9 +497,10 @@ class TiagoArmIk {
     return best;
   }
 
-  /// The complete candidate of best score among the 8 branches at q1.
-  Candidate best_at(const tiago_ik_detail::WristTarget<S>& t, S q1,
-                    const Joints& seed) const noexcept {
+  /// The complete candidate of best score among the 8 branches at q1. Out of line, like
+  /// nearest_pose: their tables are not in solve's frame, under every other stage.
+  [[gnu::noinline]] Candidate best_at(const tiago_ik_detail::WristTarget<S>& t, S q1,
+                                      const Joints& seed) const noexcept {
     std::array<Candidate, tiago_ik_detail::kBranches> all{};
     tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
     Candidate best = tiago_ik_detail::solve_branch(geo_, t, q1, 0, seed);
@@ -513,8 +514,9 @@ class TiagoArmIk {
 
   /// A fixed number of DLS iterations (joint limits enforced throughout) from `start`: the
   /// nearest reachable pose, kOutOfReach or kOrientationUnreachable (kSolved if it converges).
-  IkResult<S, 7> nearest_pose(const tiago_ik_detail::WristTarget<S>& t, const math::Pose<S>& goal,
-                              const Joints& seed, Candidate start) const noexcept {
+  [[gnu::noinline]] IkResult<S, 7> nearest_pose(const tiago_ik_detail::WristTarget<S>& t,
+                                                const math::Pose<S>& goal, const Joints& seed,
+                                                Candidate start) const noexcept {
     if (!start.complete) {
       start = tiago_ik_detail::solve_branch(geo_, t, start.q[0], start.branch, seed);
     }

@@ -107,6 +107,19 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
 /// works: `fallback` is returned, which keeps the answer continuous through the singularity.
 template <class S>
 S circle_angle(const V3<S>& p, const V3<S>& q, const V3<S>& k, S fallback, S degenerate) noexcept {
+  int sign = 1;
+  const int a = math::ScalarTraits<S>::kIsFixedPoint ? math::coordinate_axis(k, sign) : -1;
+  if (a >= 0) {
+    // k = +-e_a (fixed point; see math::rotate_columns): the projections drop component a
+    // and k . (pp x qp) is one component of the cross product. The same bits as below.
+    const int u = (a + 1) % 3;
+    const int v = (a + 2) % 3;
+    if (math::square(p(u)) + math::square(p(v)) <= degenerate * degenerate * p.squaredNorm()) {
+      return fallback;
+    }
+    const S cross = p(u) * q(v) - p(v) * q(u);
+    return math::atan2(sign > 0 ? cross : -cross, p(u) * q(u) + p(v) * q(v));
+  }
   const V3<S> pp = p - k * k.dot(p);
   const V3<S> qp = q - k * k.dot(q);
   if (pp.squaredNorm() <= degenerate * degenerate * p.squaredNorm()) {
@@ -162,6 +175,11 @@ struct Candidate {
 template <class S>
 S fit_to_limits(S theta, S lo, S hi, S& margin) noexcept {
   const S two_pi = S(2) * math::pi<S>();
+  if (!(theta < lo) && !(hi < theta) && hi - lo < two_pi) {
+    // Inside a range narrower than a turn: no shift can do better (the common case).
+    margin = math::min(theta - lo, hi - theta);
+    return theta;
+  }
   S best = theta;
   S best_margin = math::min(theta - lo, hi - theta);
   const std::array<S, 2> shifted{theta - two_pi, theta + two_pi};
@@ -189,7 +207,7 @@ struct ElbowStage {
 template <class S>
 ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1) noexcept {
   ElbowStage<S> e;
-  e.r1 = math::axis_angle_to_matrix(g.h[0], q1);
+  e.r1 = math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[0], q1);
   e.wrist_q1 = e.r1.transpose() * V3<S>(wrist_target - g.p[0]) + g.p[0];
   const S d2 = (e.wrist_q1 - g.shoulder).squaredNorm();
   const S ratio = (g.elbow_k4 - d2 / S(2)) / g.elbow_rho;
@@ -211,7 +229,7 @@ struct ShoulderStage {
 template <class S>
 ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S q4,
                                 const Joints<S>& ref, std::size_t only = 2) noexcept {
-  const V3<S> x4 = g.p[3] + math::axis_angle_to_matrix(g.h[3], q4) * V3<S>(g.wrist - g.p[3]);
+  const V3<S> x4 = g.p[3] + math::rotate_vector(g.h[3], q4, V3<S>(g.wrist - g.p[3]));
   const V3<S> p1 = e.wrist_q1 - g.shoulder;  // rot(h2, -q2) p1 = rot(h3, q3) p2
   const V3<S> p2 = x4 - g.shoulder;
   const CirclePoints<S> c = circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
@@ -241,8 +259,8 @@ WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     w.q5[i] = -circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
     w.q6[i] = circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
-    const M3<S> r56 =
-        math::axis_angle_to_matrix(g.h[4], w.q5[i]) * math::axis_angle_to_matrix(g.h[5], w.q6[i]);
+    const M3<S> r56 = math::rotate_columns(
+        math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
     w.q7[i] = circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
   }
   return w;
@@ -282,14 +300,19 @@ WristTarget<S> wrist_target(const Geometry<S>& g, const math::Pose<S>& target) n
                         target.rotation * g.tool_rotation0.transpose()};
 }
 
+/// R1 R2 R3 R4: the rotation joints 1-4 leave (r1 = R1 from the elbow stage).
+template <class S>
+M3<S> upper_arm_rotation(const Geometry<S>& g, const M3<S>& r1, S q2, S q3, S q4) noexcept {
+  return math::rotate_columns(
+      math::rotate_columns(math::rotate_columns(r1, g.h[1], q2), g.h[2], q3), g.h[3], q4);
+}
+
 /// Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the wrist one.
 template <class S>
 Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                       std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
                       const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw) noexcept {
-  const M3<S> r4 = e.r1 * math::axis_angle_to_matrix(g.h[1], sh.q2[is]) *
-                   math::axis_angle_to_matrix(g.h[2], sh.q3[is]) *
-                   math::axis_angle_to_matrix(g.h[3], e.q4[ie]);
+  const M3<S> r4 = upper_arm_rotation(g, e.r1, sh.q2[is], sh.q3[is], e.q4[ie]);
   const WristStage<S> w =
       wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref, iw_nearest != nullptr ? 2 : iw);
   if (iw_nearest != nullptr) {
@@ -352,9 +375,7 @@ int solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<
         partial(ie | (is << 1U), 4, m, reach);
         continue;
       }
-      const M3<S> r4 = e.r1 * math::axis_angle_to_matrix(g.h[1], q2) *
-                       math::axis_angle_to_matrix(g.h[2], q3) *
-                       math::axis_angle_to_matrix(g.h[3], q4);
+      const M3<S> r4 = upper_arm_rotation(g, e.r1, q2, q3, q4);
       const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
       for (std::size_t iw = 0; iw < 2; ++iw) {
         Candidate<S>& c = out[ie | (is << 1U) | (iw << 2U)];
@@ -383,9 +404,11 @@ Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, s
 
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
 /// branch's work. Exact for small steps, where the nearest branch is the one `ref` is on.
+// Out of line (here and elbow_reach): their stages are then not in TiagoArmIk::solve's
+// frame, which every deeper stage stacks on (docs/targets.md, the tick's stack bound).
 template <class S>
-Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
-                           const Joints<S>& ref) noexcept {
+[[gnu::noinline]] Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
+                                             const Joints<S>& ref) noexcept {
   const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
   S m = S(0);
   const std::size_t ie = math::abs(fit_to_limits(e.q4[1], g.lo[3], g.hi[3], m) - ref[3]) <
@@ -418,7 +441,8 @@ struct ElbowReach {
 };
 
 template <class S>
-ElbowReach<S> elbow_reach(const Geometry<S>& g, const V3<S>& wrist_target) noexcept {
+[[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
+                                            const V3<S>& wrist_target) noexcept {
   const V3<S>& h = g.h[0];
   const V3<S> u = wrist_target - g.p[0];
   const V3<S> v = g.shoulder - g.p[0];

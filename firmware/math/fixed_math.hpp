@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "firmware/math/fixed_point.hpp"
+#include "firmware/math/sin_cos.hpp"
 
 namespace teleop::math {
 
@@ -269,6 +270,17 @@ constexpr Fixed<F, B, I> cos(Fixed<F, B, I> x) noexcept {
   const std::int64_t r = x.raw();
   return fixed_detail::from_q31<Fixed<F, B, I>>(
       fixed_detail::sincos_phase(fixed_detail::phase_of<F>(r < 0 ? -r : r)).c);
+}
+
+/// sin and cos of x from one reduction: the same bits as sin(x) and cos(x), half the work.
+template <int F, class B, class I>
+constexpr SinCos<Fixed<F, B, I>> sincos(Fixed<F, B, I> x) noexcept {
+  fixed_detail::check_format<F, B>();
+  const std::int64_t r = x.raw();
+  const fixed_detail::SinCosQ31 m =
+      fixed_detail::sincos_phase(fixed_detail::phase_of<F>(r < 0 ? -r : r));
+  return {fixed_detail::from_q31<Fixed<F, B, I>>(r < 0 ? -m.s : m.s),
+          fixed_detail::from_q31<Fixed<F, B, I>>(m.c)};
 }
 
 /// atan2(y, x) [rad] in [-pi, pi]; atan2(0, 0) = 0 and atan2(0, x < 0) = pi, as std::atan2

@@ -44,8 +44,10 @@ constexpr U round_shift(U m, int s) noexcept {
 
 /// A signed binary fixed-point number: value = raw / 2^FracBits, raw held in Base, products
 /// and quotients formed in Intermediate (which must hold twice Base's bits). Q16.16 is
-/// Fixed<16>: range +-32767.99998, resolution 2^-16 = 1.53e-5. Trivially copyable; the default
-/// value is zero.
+/// Fixed<16>: range +-32767.99998, resolution 2^-16 = 1.53e-5. Trivial, like float: value
+/// initialisation (`Fixed{}`, `Fixed()`, `std::array<Fixed, N> a{}`) gives zero, default
+/// initialisation leaves the value indeterminate, so an Eigen matrix that is about to be
+/// assigned is not zero-filled first (on the Cortex-M3 that memset was 3 % of a tick).
 template <int FracBits, class Base = std::int32_t, class Intermediate = std::int64_t>
 class Fixed {
   static_assert(std::is_integral_v<Base> && std::is_signed_v<Base>, "Base: signed integer");
@@ -72,7 +74,7 @@ class Fixed {
   /// The raw value of 1.
   static constexpr Base kRawOne = static_cast<Base>(Base(1) << FracBits);
 
-  /// Zero.
+  /// Trivial (see the class comment): Fixed{} is zero.
   constexpr Fixed() noexcept = default;
 
   /// From an integer, saturating to the range.
@@ -125,19 +127,19 @@ class Fixed {
   constexpr Fixed operator+() const noexcept { return *this; }
 
   /// Saturating sum (exact inside the range).
-  friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
+  [[gnu::always_inline]] friend constexpr Fixed operator+(Fixed a, Fixed b) noexcept {
     return from_raw(
         saturate(static_cast<Intermediate>(a.raw_) + static_cast<Intermediate>(b.raw_)));
   }
 
   /// Saturating difference (exact inside the range).
-  friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
+  [[gnu::always_inline]] friend constexpr Fixed operator-(Fixed a, Fixed b) noexcept {
     return from_raw(
         saturate(static_cast<Intermediate>(a.raw_) - static_cast<Intermediate>(b.raw_)));
   }
 
   /// Saturating product, rounded to nearest, ties away from zero.
-  friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
+  [[gnu::always_inline]] friend constexpr Fixed operator*(Fixed a, Fixed b) noexcept {
     const Intermediate p = static_cast<Intermediate>(a.raw_) * static_cast<Intermediate>(b.raw_);
     const bool negative = p < 0;
     return from_raw(from_magnitude(negative, fixed_detail::round_shift(magnitude(p), FracBits)));
@@ -228,7 +230,7 @@ class Fixed {
     return saturate(t);
   }
 
-  Base raw_ = 0;
+  Base raw_;  // no initialiser: keeps the type trivial (value initialisation zeroes it)
 };
 
 /// The format the core ships in: 15 integer bits, 16 fraction bits, 64-bit intermediate.

@@ -11,8 +11,7 @@ namespace teleop::math {
 
 template <class S>
 Mat3<S> rot_x(S a) noexcept {
-  const S c = cos(a);
-  const S s = sin(a);
+  const auto [s, c] = sincos(a);
   Mat3<S> r;
   r << S(1), S(0), S(0), S(0), c, -s, S(0), s, c;
   return r;
@@ -20,8 +19,7 @@ Mat3<S> rot_x(S a) noexcept {
 
 template <class S>
 Mat3<S> rot_y(S a) noexcept {
-  const S c = cos(a);
-  const S s = sin(a);
+  const auto [s, c] = sincos(a);
   Mat3<S> r;
   r << c, S(0), s, S(0), S(1), S(0), -s, S(0), c;
   return r;
@@ -29,8 +27,7 @@ Mat3<S> rot_y(S a) noexcept {
 
 template <class S>
 Mat3<S> rot_z(S a) noexcept {
-  const S c = cos(a);
-  const S s = sin(a);
+  const auto [s, c] = sincos(a);
   Mat3<S> r;
   r << c, -s, S(0), s, c, S(0), S(0), S(0), S(1);
   return r;
@@ -45,8 +42,7 @@ Mat3<S> rpy_to_matrix(S roll, S pitch, S yaw) noexcept {
 /// Rodrigues: rotation by `angle` [rad] about the unit `axis`.
 template <class S>
 Mat3<S> axis_angle_to_matrix(const Vec3<S>& axis, S angle) noexcept {
-  const S c = cos(angle);
-  const S s = sin(angle);
+  const auto [s, c] = sincos(angle);
   const S t = S(1) - c;
   const S x = axis.x();
   const S y = axis.y();
@@ -55,6 +51,67 @@ Mat3<S> axis_angle_to_matrix(const Vec3<S>& axis, S angle) noexcept {
   r << t * x * x + c, t * x * y - s * z, t * x * z + s * y,  //
       t * x * y + s * z, t * y * y + c, t * y * z - s * x,   //
       t * x * z - s * y, t * y * z + s * x, t * z * z + c;
+  return r;
+}
+
+/// The index k when `axis` is exactly +e_k or -e_k (`sign` gets +1 or -1), else -1.
+template <class S>
+int coordinate_axis(const Vec3<S>& axis, int& sign) noexcept {
+  int k = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (axis(i) == S(1) || axis(i) == S(-1)) {
+      if (k >= 0) {
+        return -1;
+      }
+      k = i;
+      sign = axis(i) == S(1) ? 1 : -1;
+    } else if (!(axis(i) == S(0))) {
+      return -1;
+    }
+  }
+  return k;
+}
+
+/// a * Rot(axis, angle). In fixed point about a coordinate axis (which a TIAGo-like arm's
+/// axes are exactly, once rpy multiples of pi/2 round to 0 and +-1) only two columns mix:
+/// 12 multiplies instead of Rodrigues' and the 3x3 product's 45, and the same bits (each
+/// skipped term is an exact 0 or 1). Floating point keeps the dense form, whose bits the
+/// golden traces hold (there Rodrigues' diagonal (1 - c) + c is not exactly 1).
+template <class S>
+Mat3<S> rotate_columns(const Mat3<S>& a, const Vec3<S>& axis, S angle) noexcept {
+  int sign = 1;
+  const int k = ScalarTraits<S>::kIsFixedPoint ? coordinate_axis(axis, sign) : -1;
+  if (k < 0) {
+    return a * axis_angle_to_matrix(axis, angle);
+  }
+  const auto [s_abs, c] = sincos(angle);
+  const S s = sign > 0 ? s_abs : -s_abs;
+  const int u = (k + 1) % 3;
+  const int v = (k + 2) % 3;
+  Mat3<S> r;
+  r.col(k) = a.col(k);
+  r.col(u) = a.col(u) * c + a.col(v) * s;
+  r.col(v) = a.col(v) * c - a.col(u) * s;
+  return r;
+}
+
+/// Rot(axis, angle) * p, with rotate_columns' fixed-point fast path (4 multiplies; the
+/// same bits as the dense product).
+template <class S>
+Vec3<S> rotate_vector(const Vec3<S>& axis, S angle, const Vec3<S>& p) noexcept {
+  int sign = 1;
+  const int k = ScalarTraits<S>::kIsFixedPoint ? coordinate_axis(axis, sign) : -1;
+  if (k < 0) {
+    return axis_angle_to_matrix(axis, angle) * p;
+  }
+  const auto [s_abs, c] = sincos(angle);
+  const S s = sign > 0 ? s_abs : -s_abs;
+  const int u = (k + 1) % 3;
+  const int v = (k + 2) % 3;
+  Vec3<S> r;
+  r(k) = p(k);
+  r(u) = c * p(u) - s * p(v);
+  r(v) = s * p(u) + c * p(v);
   return r;
 }
 

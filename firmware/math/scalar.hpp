@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "firmware/math/sin_cos.hpp"
+
 namespace teleop::math {
 
 // clang-format off
@@ -66,6 +68,13 @@ constexpr S min(S a, S b) noexcept {
 template <class S>
 constexpr S max(S a, S b) noexcept {
   return a < b ? b : a;
+}
+
+/// sin and cos of one angle. The generic form calls both; the fixed-point overload
+/// (fixed_math.hpp) reduces the angle once for the two, with bits identical to sin and cos.
+template <class S>
+SinCos<S> sincos(S x) noexcept {
+  return {sin(x), cos(x)};
 }
 
 /// acos with its argument clamped to [-1, 1], so rounding never produces NaN.
