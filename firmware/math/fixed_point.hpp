@@ -12,10 +12,11 @@
 // Rounding: * and / are rounded to nearest, ties away from zero, through the Intermediate type
 // (symmetric: (-a) * b == -(a * b) bit for bit). + and - are exact inside the range.
 //
-// Bit-exactness: the arithmetic uses integers only, never shifts a negative value and never
-// relies on implementation-defined behaviour, so the bits are identical on x86, aarch64 and
-// Cortex-M. Only the conversions from float/double touch floating point, and those are exact
-// IEEE operations (scaling by a power of two, truncation), identical on every IEEE target.
+// Bit-exactness: the arithmetic uses integers only and never relies on implementation-defined
+// behaviour (right shifts of negative values are floor divisions by the C++20 standard), so the
+// bits are identical on x86, aarch64 and Cortex-M. Only the conversions from float/double touch
+// floating point, and those are exact IEEE operations (scaling by a power of two, truncation),
+// identical on every IEEE target.
 
 #include <compare>
 #include <concepts>
@@ -28,10 +29,11 @@ namespace teleop::math {
 
 namespace fixed_detail {
 
-/// floor(v / 2^s) without right-shifting a negative number (well defined in every standard).
+/// floor(v / 2^s). C++20 defines >> of a negative value as exactly this (two's complement,
+/// rounding down), so it is one arithmetic shift on every target, bit-identical.
 template <class I>
 constexpr I floor_shift(I v, int s) noexcept {
-  return v >= 0 ? static_cast<I>(v >> s) : static_cast<I>(-(static_cast<I>(-(v + 1)) >> s) - 1);
+  return static_cast<I>(v >> s);
 }
 
 /// round(m / 2^s) for a magnitude m, ties away from zero; s >= 0.
