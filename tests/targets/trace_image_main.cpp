@@ -29,13 +29,21 @@ using S = teleop::math::Q16_16;
 namespace bm = teleop::hal::bare_metal;
 namespace targets = teleop::targets;
 
-/// Per-tick cost in SysTick counts, folded as the run goes (no per-tick storage).
+/// The per-tick budget on the M3: 500 Hz at 72 MHz, with margin.
+constexpr std::uint64_t kBudgetInstructions = 100'000;
+
+/// Per-tick cost in SysTick counts, folded as the run goes (no per-tick storage): total,
+/// worst, and how many ticks reached kBudgetInstructions (`budget_counts`, set once the
+/// calibration is known).
 struct CostStats {
   std::uint64_t total = 0;
   std::uint32_t max = 0;
+  std::uint32_t over = 0;
+  std::uint64_t budget_counts = 0;
   void add(std::uint32_t counts) noexcept {
     total += counts;
     max = counts < max ? max : counts;
+    over += counts >= budget_counts ? 1U : 0U;
   }
 };
 
@@ -107,6 +115,9 @@ int main() {
   const std::uintptr_t sp_before_tick = bm::stack_pointer();
   CostStats step_cost;
   CostStats tick_cost;
+  // Counts per kBudgetInstructions instructions, rounded up (a tick at the budget is over).
+  step_cost.budget_counts =
+      (kBudgetInstructions * calibration + kCalibrationInstructions - 1) / kCalibrationInstructions;
   for (std::uint32_t t = 0; t < targets::kTraceTicks; ++t) {
     const TickCost cost = run_one_tick(ctx);
     step_cost.add(cost.step);
@@ -124,6 +135,8 @@ int main() {
       .append_dec(instructions(step_cost.total, calibration) / targets::kTraceTicks)
       .append(" step_insn_max=")
       .append_dec(instructions(step_cost.max, calibration))
+      .append(" step_ticks_over_100k=")
+      .append_dec(step_cost.over)
       .append(" tick_insn_mean=")
       .append_dec(instructions(tick_cost.total, calibration) / targets::kTraceTicks)
       .append(" tick_stack_bytes=")
