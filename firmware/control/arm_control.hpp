@@ -71,6 +71,8 @@ class ArmController {
       home_[j] = math::clamp(math::from_double<S>(spec.home_q_rad[side][j]), ik_.chain().lower(j),
                              ik_.chain().upper(j));
     }
+    extension_q_ = q_;
+    extension_m_ = extension(q_);
   }
 
   /// Starts holding the measured joints (clamped into the soft limits): no motion at start.
@@ -157,10 +159,9 @@ class ArmController {
     out.homing = homing_;
     // An arm that did not move keeps its extension (most ticks of a paused or still arm):
     // one forward kinematics pass less.
-    if (!has_extension_ || q_ != extension_q_) {
+    if (q_ != extension_q_) {
       extension_q_ = q_;
       extension_m_ = extension(q_);
-      has_extension_ = true;
     }
     out.extension_m = extension_m_;
     out.flags.extension = delta_arm_ < out.extension_m;
@@ -286,8 +287,7 @@ class ArmController {
   math::Vec3<S> last_p_ = math::Vec3<S>::Zero();
   math::Pose<S> origin_c_{};
   math::Pose<S> origin_e_{};
-  bool has_extension_ = false;
-  ArmJoints<S> extension_q_{};  ///< the joints extension_m_ belongs to
+  ArmJoints<S> extension_q_{};  ///< the joints extension_m_ belongs to (set in the constructor)
   S extension_m_{};
 };
 
