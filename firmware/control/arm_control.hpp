@@ -5,6 +5,7 @@
 // per-joint velocity limits, IK jump rejection) and tracking-loss handling.
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 
 #include "firmware/control/control_params.hpp"
@@ -23,6 +24,7 @@ template <class S>
 struct ArmIn {
   MappedHand<S> hand;
   bool link_alive = false;  ///< false: hold, pause, re-engage needed
+  bool ik_tick = true;      ///< this arm may solve its IK this tick (arm_ik_period_ticks)
 };
 
 /// Per-arm flags, in side-neutral form; Core maps them to the left/right LimitFlag bits.
@@ -46,8 +48,33 @@ struct ArmOut {
   ArmFlags flags{};
 };
 
+/// A solver whose search can be bounded: start(target, q_prev, job), resume(job, budget),
+/// and has_answer(job) / conclude(job) when the budget ran out (TiagoArmIk).
+template <class Ik, class S>
+concept SlicedIk = requires(const Ik& ik, typename Ik::Job& job, const math::Pose<S>& target,
+                            const typename Ik::Joints& q) {
+  ik.start(target, q, job);
+  { ik.resume(job, 0) } -> std::same_as<bool>;
+  { ik.has_answer(job) } -> std::same_as<bool>;
+  ik.conclude(job);
+};
+
+namespace arm_detail {
+/// A one-call solver's search state: none.
+struct NoJob {};
+template <class Ik, class S, bool kSliced = SlicedIk<Ik, S>>
+struct JobOf {
+  using type = NoJob;
+};
+template <class Ik, class S>
+struct JobOf<Ik, S, true> {
+  using type = typename Ik::Job;
+};
+}  // namespace arm_detail
+
 /// Ik: a solver with solve(target_in_torso_link, q_prev) and chain() (the analytic solvers
-/// and DlsArmIk share this API).
+/// and DlsArmIk share this API); one with a sliced form (SlicedIk) also honours the
+/// per-tick work budget.
 template <class S, class Ik>
 class ArmController {
  public:
@@ -61,6 +88,8 @@ class ArmController {
         ik_jump_(math::from_double<S>(p.arm_max_ik_jump_rad)),
         delta_arm_(math::from_double<S>(p.delta_arm_m)),
         limit_margin_(math::from_double<S>(p.joint_limit_flag_margin_rad)),
+        ik_period_(p.arm_ik_period_ticks < 1 ? 1 : p.arm_ik_period_ticks),
+        ik_work_(p.arm_ik_work_per_tick < 0 ? 0 : p.arm_ik_work_per_tick),
         mount_(math::pose_from_origin<S>(spec.arms[side].joints[0].origin).translation),
         torso_rot_(math::pose_from_origin<S>(spec.torso.lift_origin).rotation) {
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
@@ -83,6 +112,7 @@ class ArmController {
     gripper_closed_ = gripper_closed;
     engaged_ = false;
     homing_ = false;
+    stop_motion();
   }
 
   ArmOut<S> step(const ArmIn<S>& in) noexcept {
@@ -142,7 +172,7 @@ class ArmController {
         origin_c_ = h.pose.pose;
         origin_e_ = ik_.chain().fk(q_);
       } else if (engaged_) {
-        track(h.pose.pose, out);
+        track(h.pose.pose, in.ik_tick, out);
       }
       if (engaged_) {
         gripper_closed_ = h.trigger;  // while paused the gripper keeps its state
@@ -188,16 +218,30 @@ class ArmController {
   bool homing() const noexcept { return homing_; }
 
  private:
+  static constexpr bool kSliced = SlicedIk<Ik, S>;
+  using Job = typename arm_detail::JobOf<Ik, S>::type;
+
   void pause() noexcept {
     if (engaged_ && hold_mode_) {
       need_release_ = true;  // dead-man: a held grip must be released and pressed again
     }
     engaged_ = false;
+    stop_motion();
+  }
+
+  /// Whatever was under way stops: the rest of the glide belongs to a motion the operator
+  /// let go of.
+  void stop_motion() noexcept {
+    pending_ = false;
+    has_goal_ = false;
+    glide_left_ = 0;
+    last_status_ = kinematics::IkStatus::kSolved;
+    last_reach_ = false;
   }
 
   /// Target = origin hand pose moved by the controller's motion since engage (scaled),
   /// the motion measured in the base frame and expressed in the torso link.
-  void track(const math::Pose<S>& c, ArmOut<S>& out) noexcept {
+  math::Pose<S> hand_target(const math::Pose<S>& c) const noexcept {
     const math::Vec3<S> dp_base = (c.translation - origin_c_.translation) * scale_;
     const math::Mat3<S> dr_base = c.rotation * origin_c_.rotation.transpose();
     math::Pose<S> target;
@@ -209,20 +253,61 @@ class ArmController {
       target.translation = origin_e_.translation + torso_rot_.transpose() * dp_base;
       target.rotation = torso_rot_.transpose() * dr_base * torso_rot_ * origin_e_.rotation;
     }
-    const auto r = ik_.solve(target, q_);
-    out.ik_status = r.status;
+    return target;
+  }
+
+  /// One engaged tick. On an IK tick the hand target is solved (a sliced solver within the
+  /// tick's work budget, see ControlParams::arm_ik_work_per_tick) and an accepted answer
+  /// becomes the glide's goal; every tick the command glides on toward it. Between IK
+  /// ticks the status and reach flag are the last solve's.
+  void track(const math::Pose<S>& c, bool ik_tick, ArmOut<S>& out) noexcept {
+    if (ik_tick) {
+      solve_tick(c);
+    }
+    out.ik_status = pending_ ? kinematics::IkStatus::kPending : last_status_;
+    out.flags.reach = last_reach_;
+    glide(out);
+  }
+
+  void solve_tick(const math::Pose<S>& c) noexcept {
+    if constexpr (kSliced) {
+      if (!pending_) {
+        target_ = hand_target(c);
+        ik_.start(target_, q_, job_);
+      }
+      bool done = ik_.resume(job_, ik_work_);
+      if (!done && ik_.has_answer(job_)) {
+        ik_.conclude(job_);  // the budget is spent, but the answer in hand solves the target
+        done = true;
+      }
+      pending_ = !done;
+      if (done) {
+        accept(job_.result());
+      }
+    } else {
+      target_ = hand_target(c);
+      accept(ik_.solve(target_, q_));
+    }
+  }
+
+  /// The safety envelope of an IK answer for target_: it becomes the glide's goal unless
+  /// it is invalid, moves the hand no closer than the current command (out of reach), or
+  /// jumps (a branch switch).
+  void accept(const kinematics::IkResult<S, robots::kArmJoints>& r) noexcept {
+    last_status_ = r.status;
+    last_reach_ = true;
+    glide_left_ = 0;
+    has_goal_ = false;
     if (r.status == kinematics::IkStatus::kInvalidInput) {
-      out.flags.reach = true;
       return;
     }
     if (r.status != kinematics::IkStatus::kSolved) {
       // Out of reach: follow the solver's nearest pose only while it brings the hand closer
       // than the current command does, so that a target beyond reach gives a still arm,
       // never one that chatters between nearest-pose answers.
-      out.flags.reach = true;
       S now_p = S(0);
       S now_o = S(0);
-      kinematics::pose_error(ik_.chain(), q_, target, now_p, now_o);
+      kinematics::pose_error(ik_.chain(), q_, target_, now_p, now_o);
       const S w = math::from_double<S>(0.1);  // 0.1 m per rad
       if (!(r.position_error_m + w * r.orientation_error_rad < now_p + w * now_o)) {
         return;
@@ -230,18 +315,36 @@ class ArmController {
     }
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
       if (ik_jump_ < math::abs(r.q[j] - q_[j]) || !math::isfinite(r.q[j])) {
-        out.flags.reach = true;  // a branch switch: hold the last valid solution
-        return;
+        return;  // a branch switch: hold the last valid solution
       }
     }
+    last_reach_ = r.status != kinematics::IkStatus::kSolved;
+    goal_ = r.q;
+    has_goal_ = true;
+    glide_left_ = ik_period_;
+  }
+
+  /// One tick toward the goal: the remaining way split evenly over the ticks left until the
+  /// next answer, each joint within its speed limit and soft limits. While the next answer
+  /// is pending the arm goes on closing on the last one (a valid answer for a target just
+  /// passed), so that a long search does not also stop an arm that was catching up.
+  void glide(ArmOut<S>& out) noexcept {
+    if (glide_left_ <= 0) {
+      if (!pending_ || !has_goal_ || q_ == goal_) {
+        return;
+      }
+      glide_left_ = 1;
+    }
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
-      const S d = r.q[j] - q_[j];
+      const S way = goal_[j] - q_[j];
+      const S d = glide_left_ == 1 ? way : way / S(glide_left_);
       const S dc = math::clamp(d, -max_step_[j], max_step_[j]);
       if (dc != d) {
         out.flags.velocity = true;
       }
       q_[j] = math::clamp(q_[j] + dc, ik_.chain().lower(j), ik_.chain().upper(j));
     }
+    --glide_left_;
   }
 
   /// One tick along the straight joint-space line to home: the slowest joint (relative to
@@ -267,6 +370,8 @@ class ArmController {
   bool hold_mode_;
   bool forward_extension_;
   S scale_, jump_m_, ik_jump_, delta_arm_, limit_margin_;
+  int ik_period_;  ///< ticks per IK tick of this arm
+  int ik_work_;    ///< work units per IK tick (0: unbounded)
   math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
   math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
   /// torso_rot_ is exactly the identity (TIAGo) and S is fixed point: track skips it
@@ -289,6 +394,14 @@ class ArmController {
   math::Pose<S> origin_e_{};
   ArmJoints<S> extension_q_{};  ///< the joints extension_m_ belongs to (set in the constructor)
   S extension_m_{};
+  Job job_{};                       ///< the solve's search state (sliced solvers; off the stack)
+  bool pending_ = false;            ///< job_ continues on the next IK tick
+  math::Pose<S> target_{};          ///< the hand target of the latest (or pending) solve
+  ArmJoints<S> goal_{};             ///< the accepted answer the command glides toward
+  bool has_goal_ = false;           ///< goal_ is the latest solve's accepted answer
+  int glide_left_ = 0;              ///< ticks of the glide still to go
+  kinematics::IkStatus last_status_ = kinematics::IkStatus::kSolved;
+  bool last_reach_ = false;         ///< the last solve raised the reach flag
 };
 
 }  // namespace teleop::control

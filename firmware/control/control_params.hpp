@@ -58,6 +58,18 @@ struct ControlParams {
   ExtensionMeasure extension_measure = ExtensionMeasure::kEuclidean;
   double delta_arm_m = 0.7;                   ///< extension warning and damping threshold (Table I)
   double joint_limit_flag_margin_rad = 1e-3;  ///< within this of a soft limit: limit flag
+  /// Each arm solves its IK on one tick in this many (2: the arms take turns) and its
+  /// command moves every tick, interpolated toward the latest answer: a microcontroller's
+  /// tick then holds one arm's solve (docs/targets.md). 1: both arms every tick.
+  int arm_ik_period_ticks = 1;
+  /// Work units (about one IK branch evaluation each) an arm's solve may spend on its IK
+  /// tick. A search that needs more ends with the answer it has when it has one that
+  /// solves the target (TiagoArmIk::conclude); with none yet, it continues on the arm's
+  /// next IK tick exactly where it stopped (ik_status kPending), the arm only closing on
+  /// the last accepted answer meanwhile.
+  /// 0: every search runs to its end. Only solvers with a sliced form (TiagoArmIk) honour
+  /// it.
+  int arm_ik_work_per_tick = 0;
 
   // Torso.
   double torso_step_m = 0.05;            ///< Delta z per press (Table I)

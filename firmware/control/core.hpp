@@ -42,6 +42,8 @@ class Core {
   static constexpr const robots::RobotSpec& kSpec = Profile::kSpec;
   static constexpr ControlParams kParams = Profile::kParams;
   static constexpr double kPeriodS = 1.0 / kParams.tick_rate_hz;
+  static constexpr std::uint32_t kIkPeriod =
+      kParams.arm_ik_period_ticks < 1 ? 1U : static_cast<std::uint32_t>(kParams.arm_ik_period_ticks);
   /// Ticks without a new sample before the link counts as lost (100 ms at 500 Hz = 50).
   static constexpr std::uint32_t kTimeoutTicks =
       math::round_to_u32(kParams.input_timeout_s * kParams.tick_rate_hz);
@@ -128,7 +130,9 @@ class Core {
                                                     hal::kInputTrackingLostRight};
     bool extended = false;
     for (std::size_t i = 0; i < 2; ++i) {
-      const ArmOut<S> a = arms_[i].step(ArmIn<S>{m.hands[i], link_alive});
+      // With arm_ik_period_ticks = 2 the left arm solves on even ticks, the right on odd.
+      const bool ik_tick = tick_ % kIkPeriod == static_cast<std::uint32_t>(i) % kIkPeriod;
+      const ArmOut<S> a = arms_[i].step(ArmIn<S>{m.hands[i], link_alive, ik_tick});
       out.command.arm_q_rad[i] = a.q_rad;
       out.command.gripper_closed[i] = a.gripper_closed;
       limits |= a.flags.joint_limit ? kJointBit[i] : 0U;

@@ -64,6 +64,66 @@ IkStatus classify(S position_error_m, S orientation_error_rad, const IkTolerance
   return IkStatus::kOutOfReach;
 }
 
+/// One iteration of dls_refine_adaptive (below) on q, which must be inside the soft limits
+/// and stays there. False when the refinement stops: q is within `converge`, or a step's
+/// system is singular. Exposed so that a solver whose work is cut into slices
+/// (TiagoArmIk::resume) runs the same iterations one at a time.
+template <class S, std::size_t N>
+bool dls_iteration(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                   std::array<S, N>& q, const DlsConfig<S>& cfg, S error_damping,
+                   const IkTolerance<S>& converge) noexcept {
+  constexpr int kN = static_cast<int>(N);
+  const S w = cfg.orientation_scale_m;
+  std::array<math::Pose<S>, N + 1> f{};
+  chain.frames(q, f);
+  const math::Vec3<S> p = f[N].translation;
+  const math::Vec3<S> ep = target.translation - p;
+  const math::Vec3<S> eo =
+      math::rotation_log(math::Mat3<S>(target.rotation * f[N].rotation.transpose()));
+  if (math::norm(ep) <= converge.position_m && math::norm(eo) <= converge.orientation_rad) {
+    return false;
+  }
+  math::Mat<S, 6, kN> j;
+  for (int i = 0; i < kN; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const math::Vec3<S> z = f[ui].rotation * chain.axis(ui);
+    const math::Vec3<S> lin = z.cross(math::Vec3<S>(p - f[ui].translation));
+    j.template block<3, 1>(0, i) = lin;
+    j.template block<3, 1>(3, i) = z * w;
+  }
+  math::Vec<S, 6> e;
+  e.template head<3>() = ep;
+  e.template tail<3>() = eo * w;
+  const S lambda2 = cfg.damping * cfg.damping + error_damping * e.squaredNorm();
+  math::Vec<S, kN> dq;
+  if (!damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
+    return false;
+  }
+  // Joints the step would push through a limit are locked there (moved onto it) and the
+  // step is solved again with the others, so that a limit does not stall the refinement
+  // while redundant joints can still do the work.
+  bool locked = false;
+  for (int i = 0; i < kN; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const S next = q[ui] + dq(i);
+    if (next < chain.lower(ui) || chain.upper(ui) < next) {
+      const S to_limit = math::clamp(next, chain.lower(ui), chain.upper(ui)) - q[ui];
+      e -= j.col(i) * to_limit;
+      q[ui] += to_limit;
+      j.col(i).setZero();
+      locked = true;
+    }
+  }
+  if (locked && !damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
+    return false;
+  }
+  for (int i = 0; i < kN; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    q[ui] = math::clamp(q[ui] + dq(i), chain.lower(ui), chain.upper(ui));
+  }
+  return true;
+}
+
 /// Refines `q` toward `target` (tool pose in the chain base frame). q stays inside the soft
 /// limits throughout; the result carries the final errors and status. The damping is
 /// lambda^2 = damping^2 + error_damping |e|^2 (e the weighted 6-D error [m]): with
@@ -76,58 +136,12 @@ IkResult<S, N> dls_refine_adaptive(const ChainKinematics<S, N>& chain, const mat
                                    std::array<S, N> q, const DlsConfig<S>& cfg, S error_damping,
                                    const IkTolerance<S>& converge,
                                    const IkTolerance<S>& tol) noexcept {
-  constexpr int kN = static_cast<int>(N);
   for (std::size_t i = 0; i < N; ++i) {
     q[i] = math::clamp(q[i], chain.lower(i), chain.upper(i));
   }
-  const S w = cfg.orientation_scale_m;
-  std::array<math::Pose<S>, N + 1> f{};
   for (int it = 0; it < cfg.iterations; ++it) {
-    chain.frames(q, f);
-    const math::Vec3<S> p = f[N].translation;
-    const math::Vec3<S> ep = target.translation - p;
-    const math::Vec3<S> eo =
-        math::rotation_log(math::Mat3<S>(target.rotation * f[N].rotation.transpose()));
-    if (math::norm(ep) <= converge.position_m && math::norm(eo) <= converge.orientation_rad) {
+    if (!dls_iteration(chain, target, q, cfg, error_damping, converge)) {
       break;
-    }
-    math::Mat<S, 6, kN> j;
-    for (int i = 0; i < kN; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      const math::Vec3<S> z = f[ui].rotation * chain.axis(ui);
-      const math::Vec3<S> lin = z.cross(math::Vec3<S>(p - f[ui].translation));
-      j.template block<3, 1>(0, i) = lin;
-      j.template block<3, 1>(3, i) = z * w;
-    }
-    math::Vec<S, 6> e;
-    e.template head<3>() = ep;
-    e.template tail<3>() = eo * w;
-    const S lambda2 = cfg.damping * cfg.damping + error_damping * e.squaredNorm();
-    math::Vec<S, kN> dq;
-    if (!damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
-      break;
-    }
-    // Joints the step would push through a limit are locked there (moved onto it) and the
-    // step is solved again with the others, so that a limit does not stall the refinement
-    // while redundant joints can still do the work.
-    bool locked = false;
-    for (int i = 0; i < kN; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      const S next = q[ui] + dq(i);
-      if (next < chain.lower(ui) || chain.upper(ui) < next) {
-        const S to_limit = math::clamp(next, chain.lower(ui), chain.upper(ui)) - q[ui];
-        e -= j.col(i) * to_limit;
-        q[ui] += to_limit;
-        j.col(i).setZero();
-        locked = true;
-      }
-    }
-    if (locked && !damped_step<S, kN>(j, e, lambda2, cfg.max_step_rad, dq)) {
-      break;
-    }
-    for (int i = 0; i < kN; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      q[ui] = math::clamp(q[ui] + dq(i), chain.lower(ui), chain.upper(ui));
     }
   }
   IkResult<S, N> r;

@@ -13,6 +13,10 @@ enum class IkStatus : std::uint8_t {
   kOutOfReach = 1,              ///< position unreachable: q is the nearest reachable pose
   kOrientationUnreachable = 2,  ///< position reached, orientation not within limits: nearest
   kInvalidInput = 3,            ///< NaN/Inf or non-unit rotation: q is the previous joints
+  /// (ArmController, bounded solvers) the search has no usable answer within this tick's
+  /// work budget yet; it continues on the arm's next IK tick, and meanwhile the arm only
+  /// closes on the last accepted answer.
+  kPending = 4,
 };
 
 template <class S, std::size_t N>

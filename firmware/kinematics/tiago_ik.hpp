@@ -25,6 +25,7 @@
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
 #include "firmware/kinematics/tiago_ik_detail.hpp"
+#include "firmware/math/fixed_point.hpp"
 #include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
@@ -71,6 +72,19 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
   return c;
 }
 
+/// The configuration of the microcontroller profile (robots::TiagoMcuProfile), whatever
+/// the scalar: the fixed-point bounds above, and a warm answer trusted up to
+/// warm_jump_rad = 1 rad (just under the controller's IK jump rejection) instead of
+/// 0.35. When the hand outruns the joints' speed limits the command lags, and the warm
+/// answer for the moving target is far from it: the full search then scans for a nearer
+/// branch every tick, which a microcontroller tick cannot afford; here the warm answer is
+/// taken and the speed limits move the arm toward it (docs/targets.md).
+inline constexpr TiagoIkConfig kTiagoMcuIkConfig = [] {
+  TiagoIkConfig c = default_tiago_ik_config<math::Q16_16>();
+  c.warm_jump_rad = 1.0;
+  return c;
+}();
+
 /// Tolerances for kSolved on scalar S: 1e-9 in double, about 1e-4 in float.
 template <class S>
 IkTolerance<S> default_ik_tolerance() noexcept {
@@ -79,117 +93,40 @@ IkTolerance<S> default_ik_tolerance() noexcept {
   return IkTolerance<S>{math::from_double<S>(t), math::from_double<S>(t)};
 }
 
-/// Analytic IK of one TIAGo arm on scalar S (see the file comment).
 template <class S>
-class TiagoArmIk {
+class TiagoArmIk;
+
+/// One solve in progress (TiagoArmIk::start, then resume until it returns true, or conclude).
+/// Everything a search stage carries from one step to the next lives here, so that the work
+/// can be cut into slices that end at any step and continue on a later call: a solve cut
+/// into slices returns exactly the bits of the same solve done in one call. The members
+/// are the solver's; the caller only keeps the object (off the stack, if it likes) and
+/// reads result().
+template <class S>
+class TiagoIkJob {
  public:
-  using Joints = std::array<S, 7>;
-
-  /// `spec`: the arm as robots::make_arm builds it (either side).
-  explicit TiagoArmIk(const robots::ArmSpec& spec,
-                      const TiagoIkConfig& config = default_tiago_ik_config<S>(),
-                      const IkTolerance<S>& tolerance = default_ik_tolerance<S>()) noexcept
-      : chain_(spec),
-        geo_(tiago_ik_detail::make_geometry(chain_)),
-        config_(config),
-        tol_(tolerance) {
-    // The coarse-to-fine order needs a power of two; round down, within [2, kMaxGrid].
-    int n = 2;
-    while (n * 2 <= config_.scan_intervals && n * 2 <= kMaxGrid) {
-      n *= 2;
-    }
-    config_.scan_intervals = n;
-    range_ = geo_.hi[0] - geo_.lo[0];
-    step_ = range_ / math::from_double<S>(config_.scan_intervals);
-    band_ = math::from_double<S>(config_.limit_band_rad);
-    warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
-    local_step_ = math::from_double<S>(config_.local_step_rad);
-    rotation_tol_ = math::from_double<S>(config_.max_rotation_error);
-    golden_ratio_ = math::from_double<S>(0.61803398874989485);
-    dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
-                        math::from_double<S>(0.1), math::from_double<S>(0.2)};
-  }
-
-  /// target: grasping-point pose in the chain base (torso link) frame, the frame
-  /// chain().fk() answers in. q_prev: previous joints (warm) or a mid-range seed (cold);
-  /// non-finite entries are replaced by mid-range. Bounded work; the joints returned are
-  /// inside the soft limits always.
-  IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
-    const Joints seed = sanitized(q_prev);
-    math::Pose<S> goal;
-    if (!valid_target(target, goal)) {
-      IkResult<S, 7> r;
-      r.q = seed;
-      r.status = IkStatus::kInvalidInput;
-      return r;
-    }
-    const tiago_ik_detail::WristTarget<S> t = tiago_ik_detail::wrist_target(geo_, goal);
-
-    // 1. Warm: the branch q_prev is on, at q_prev's q1 (one branch's work). q1 stays where
-    //    it is until a limit or the reach boundary comes within limit_band_rad: a target
-    //    that moved along a path with q1 fixed is tracked exactly, a still one keeps the arm
-    //    still, and the other joints take the motion.
-    //    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
-    //    q1 so that paths through the wrist singularity pass near it instead of through it.)
-    int spent = 1;  // branch evaluations so far (config_.max_evaluations bounds stages 3-4)
-    const Candidate warm = tiago_ik_detail::solve_nearest(geo_, t, seed[0], seed);
-    const bool tracking = max_step(warm.q, seed) <= warm_jump_;
-    if (warm.feasible() && tracking && !(warm.score() < band_)) {
-      return finish(warm.q, goal);
-    }
-
-    // Out of the elbow's reach for every q1 (closed form): straight to the nearest pose.
-    const tiago_ik_detail::ElbowReach<S> reach = tiago_ik_detail::elbow_reach(geo_, t.wrist);
-    if (!reach.reachable) {
-      return nearest_pose(t, goal, seed, tracking ? warm : best_at(t, reach.best_q1, seed));
-    }
-
-    // 2. Local: the same branch with q1 stepped outward from q_prev[0] (the target moved a
-    //    little and a joint limit or the reach boundary came within `limit_band_rad` of
-    //    score); the first qualifying step is pulled back toward q_prev[0] by bisection,
-    //    keeping min(band, its score). Near a limit q1 so follows the band's edge
-    //    every tick instead of sticking and slipping (a stick-slip q1 made the other joints
-    //    alternate).
-    Candidate found{};
-    if (tracking) {
-      if (local_search(t, seed, warm, spent, found)) {
-        return finish(found.q, goal);
-      }
-      if (warm.feasible()) {
-        return finish(warm.q, goal);  // inside the band, but no step does better
-      }
-    }
-
-    // 3-4. Global scan and refinement (out of line: their tables are not on the stack
-    //      while stage 5's DLS runs).
-    Candidate best_any = warm;
-    if (search(t, seed, tracking, spent, best_any, found)) {
-      return finish(found.q, goal);
-    }
-
-    // 5. Nothing exact inside the limits: the nearest reachable pose.
-    return nearest_pose(t, goal, seed, best_any);
-  }
-
-  /// Forward kinematics of the arm this solver inverts.
-  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
-
-  /// What kSolved means here.
-  const IkTolerance<S>& tolerance() const noexcept { return tol_; }
-
-  /// The middle of every joint's soft range: the cold-start seed.
-  Joints mid_range() const noexcept {
-    Joints q{};
-    for (std::size_t i = 0; i < 7; ++i) {
-      q[i] = (geo_.lo[i] + geo_.hi[i]) / S(2);
-    }
-    return q;
-  }
+  /// No solve started, or its answer was read: resume has nothing to do.
+  bool idle() const noexcept { return stage_ == Stage::kIdle; }
+  /// The answer, once resume has returned true or conclude has run.
+  const IkResult<S, 7>& result() const noexcept { return result_; }
 
  private:
+  friend class TiagoArmIk<S>;
   using Candidate = tiago_ik_detail::Candidate<S>;
+  using Joints = std::array<S, 7>;
+  using Row = std::array<S, tiago_ik_detail::kBranches>;
 
-  static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the score table holds
+  enum class Stage : std::uint8_t {
+    kIdle,     ///< nothing to do
+    kWarm,     ///< stage 1
+    kBestAt,   ///< the best candidate at the elbow's best q1 (target out of the elbow's reach)
+    kLocal,    ///< stage 2
+    kScan,     ///< stage 3
+    kRank,     ///< stage 4: the grid walked for local maxima of the score
+    kGolden,   ///< stage 4: golden-section refinement of the best maxima
+    kNearest,  ///< stage 5: DLS iterations
+    kDone,     ///< result_ holds the answer
+  };
 
   /// The best few (score, q1, branch) local maxima, sorted by score, for stage 4.
   struct Ranked {
@@ -225,147 +162,652 @@ class TiagoArmIk {
     }
   };
 
+  /// The 8 branches at one q1: the elbow stage, then each elbow solution's 4 branches.
+  struct Sample {
+    tiago_ik_detail::ElbowStage<S> elbow{};
+    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+    S q1{};
+    int next = 0;  ///< 0: the elbow stage; 1, 2: elbow solution 0, 1; 3: done
+    int complete = 0;
+  };
+
+  /// Golden-section maximisation of one branch's score (stage 4).
+  struct Golden {
+    S a{}, b{}, x1{}, x2{};
+    Candidate c1{}, c2{}, best{};
+    int step = -1;  ///< -1: the bracket is not evaluated yet
+    std::uint8_t branch = 0;
+  };
+
+  Stage stage_ = Stage::kIdle;
+  math::Pose<S> goal_{};
+  tiago_ik_detail::WristTarget<S> target_{};
+  Joints seed_{};
+  bool tracking_ = false;
+  int spent_ = 0;  ///< branch evaluations (config max_evaluations bounds stages 3-4)
+  int k_ = 0;      ///< the stage's loop index
+  int side_ = 0;   ///< local: 0 for +q1, 1 for -q1
+  bool have_ = false;
+  S best_d_{};  ///< local: the pulled answer's distance; scan: the nearest one's
+  Candidate warm_{}, best_any_{}, found_{};
+  Sample sample_{};
+  Ranked ranked_{};
+  std::array<Row, 2> window_{};  ///< rank: scores of samples k - 2 and k - 1
+  std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
+  std::size_t refine_count_ = 0;
+  Golden golden_{};
+  Joints dls_q_{};
+  int dls_iteration_ = 0;
+  IkResult<S, 7> result_{};
+};
+
+/// Analytic IK of one TIAGo arm on scalar S (see the file comment).
+template <class S>
+class TiagoArmIk {
+  using Stage = typename TiagoIkJob<S>::Stage;
+
+ public:
+  using Joints = std::array<S, 7>;
+  using Job = TiagoIkJob<S>;
+
+  /// Work units of the steps resume() cuts a solve into (one unit: one branch evaluation,
+  /// about 13k instructions in Q16.16 on a Cortex-M3; docs/targets.md). A call always takes
+  /// one step, so a budget below the largest step (these, and 1 + bisection_steps for a
+  /// local step) still makes progress but may be exceeded by that step.
+  static constexpr int kElbowUnits = 1;         ///< a sample's elbow stage (and its cut halves)
+  static constexpr int kHalfUnits = 2;          ///< one elbow solution's 4 branches
+  static constexpr int kDlsIterationUnits = 3;  ///< one DLS iteration (frames, Jacobian, 2 solves)
+
+  /// `spec`: the arm as robots::make_arm builds it (either side).
+  explicit TiagoArmIk(const robots::ArmSpec& spec,
+                      const TiagoIkConfig& config = default_tiago_ik_config<S>(),
+                      const IkTolerance<S>& tolerance = default_ik_tolerance<S>()) noexcept
+      : chain_(spec),
+        geo_(tiago_ik_detail::make_geometry(chain_)),
+        config_(config),
+        tol_(tolerance) {
+    // The coarse-to-fine order needs a power of two; round down, within [2, kMaxGrid].
+    int n = 2;
+    while (n * 2 <= config_.scan_intervals && n * 2 <= kMaxGrid) {
+      n *= 2;
+    }
+    config_.scan_intervals = n;
+    range_ = geo_.hi[0] - geo_.lo[0];
+    step_ = range_ / math::from_double<S>(config_.scan_intervals);
+    band_ = math::from_double<S>(config_.limit_band_rad);
+    warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
+    local_step_ = math::from_double<S>(config_.local_step_rad);
+    rotation_tol_ = math::from_double<S>(config_.max_rotation_error);
+    golden_ratio_ = math::from_double<S>(0.61803398874989485);
+    dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
+                        math::from_double<S>(0.1), math::from_double<S>(0.2)};
+  }
+
+  /// target: grasping-point pose in the chain base (torso link) frame, the frame
+  /// chain().fk() answers in. q_prev: previous joints (warm) or a mid-range seed (cold);
+  /// non-finite entries are replaced by mid-range. Bounded work; the joints returned are
+  /// inside the soft limits always. The whole solve in one call: start + resume unbounded.
+  IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
+    Job job;
+    start(target, q_prev, job);
+    resume(job, 0);
+    return job.result();
+  }
+
+  /// Starts a solve (see solve) in `job`, replacing any solve in progress. Checks and
+  /// prepares the target only: no branch is evaluated until resume.
+  void start(const math::Pose<S>& target, const Joints& q_prev, Job& job) const noexcept {
+    job.seed_ = sanitized(q_prev);
+    if (!valid_target(target, job.goal_)) {
+      job.result_ = IkResult<S, 7>{};
+      job.result_.q = job.seed_;
+      job.result_.status = IkStatus::kInvalidInput;
+      job.stage_ = Job::Stage::kDone;
+      return;
+    }
+    job.target_ = tiago_ik_detail::wrist_target(geo_, job.goal_);
+    job.spent_ = 0;
+    job.stage_ = Job::Stage::kWarm;
+  }
+
+  /// Continues `job` for about `budget` work units (0: to the end). True when the answer is
+  /// ready in job.result() (the job is then idle for the next start); false when the budget
+  /// ran out first: call again (a later tick) to continue exactly where it stopped, or
+  /// conclude() to end it now.
+  bool resume(Job& job, int budget) const noexcept {
+    int used = 0;
+    while (job.stage_ != Stage::kIdle && job.stage_ != Stage::kDone) {
+      // A step starts when the budget allows it, and always as the call's first step.
+      const int units = step_units(job);
+      if (budget > 0 && used > 0 && used + units > budget) {
+        return false;
+      }
+      used += units;
+      step(job);
+    }
+    const bool done = job.stage_ == Stage::kDone;
+    job.stage_ = Stage::kIdle;
+    return done;
+  }
+
+  /// conclude(job) would answer with joints that solve the target inside the limits (an
+  /// answer found, or the warm one), or with the DLS iterate of a nearest pose: stopping
+  /// now loses only optimality. False while the search has nothing usable yet.
+  bool has_answer(const Job& job) const noexcept {
+    switch (job.stage_) {
+      case Stage::kLocal:
+        return job.have_ || job.warm_.feasible();
+      case Stage::kScan:
+        return job.have_;
+      case Stage::kNearest:
+      case Stage::kDone:
+        return true;
+      case Stage::kIdle:
+      case Stage::kWarm:
+      case Stage::kBestAt:
+      case Stage::kRank:
+      case Stage::kGolden:
+        break;
+    }
+    return false;
+  }
+
+  /// Ends `job` now with the best answer its search has so far, for a caller that cannot
+  /// wait for the rest (a tick's budget ran out): the nearest qualifying answer found, else
+  /// the warm answer when it is exact (inside the limit band), else the best candidate as
+  /// a nearest pose without DLS iterations. At most one more branch evaluation. The answer
+  /// is in job.result(); the job is idle.
+  void conclude(Job& job) const noexcept {
+    if (job.stage_ == Stage::kWarm) {
+      warm_step(job);
+    }
+    switch (job.stage_) {
+      case Stage::kLocal:
+        if (job.have_) {
+          finish(job, job.found_.q);
+        } else if (job.warm_.feasible()) {
+          finish(job, job.warm_.q);
+        } else {
+          settle(job, job.best_any_);
+        }
+        break;
+      case Stage::kScan:
+        if (job.have_) {
+          finish(job, job.found_.q);
+        } else {
+          settle(job, job.best_any_);
+        }
+        break;
+      case Stage::kBestAt:
+        settle(job, job.warm_);
+        break;
+      case Stage::kRank:
+        settle(job, job.best_any_);
+        break;
+      case Stage::kGolden:
+        settle(job, job.golden_.step >= 0 && job.golden_.best.score() > job.best_any_.score()
+                        ? job.golden_.best
+                        : job.best_any_);
+        break;
+      case Stage::kNearest:
+        finish(job, job.dls_q_);
+        break;
+      case Stage::kWarm:
+      case Stage::kIdle:
+      case Stage::kDone:
+        break;
+    }
+    job.stage_ = Stage::kIdle;
+  }
+
+  /// Forward kinematics of the arm this solver inverts.
+  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+
+  /// What kSolved means here.
+  const IkTolerance<S>& tolerance() const noexcept { return tol_; }
+
+  /// The middle of every joint's soft range: the cold-start seed.
+  Joints mid_range() const noexcept {
+    Joints q{};
+    for (std::size_t i = 0; i < 7; ++i) {
+      q[i] = (geo_.lo[i] + geo_.hi[i]) / S(2);
+    }
+    return q;
+  }
+
+ private:
+  using Candidate = tiago_ik_detail::Candidate<S>;
+
+  static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the grid indices hold
+
   S grid_q1(int k) const noexcept {
     return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
   }
 
-  /// Stage 2 (see solve): true with `out` when a step of q1 qualifies. Out of line, so
-  /// its candidates are not in solve's frame under stages 3-5.
-  [[gnu::noinline]] bool local_search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
-                                      const Candidate& warm, int& spent,
-                                      Candidate& out) const noexcept {
-    for (int k = 1; k <= config_.local_steps; ++k) {
-      // Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
-      // (taking the first side would let q1 zig-zag between the two band edges).
-      Candidate pulled{};
-      bool have = false;
-      S pulled_d = S(0);
-      for (const S sign : {S(1), S(-1)}) {
-        const S from = seed[0] + sign * local_step_ * S(k - 1);
-        const S q1 = seed[0] + sign * local_step_ * S(k);
-        if (q1 > geo_.hi[0] || q1 < geo_.lo[0]) {
-          continue;
-        }
-        const Candidate c = tiago_ik_detail::solve_branch(geo_, t, q1, warm.branch, seed);
-        ++spent;
-        if (c.feasible() && max_step(c.q, seed) <= warm_jump_ &&
-            (!(c.score() < band_) || !warm.feasible())) {
-          const Candidate p = pull_toward(t, c, from, seed, spent);
-          const S d = tiago_ik_detail::distance2(p.q, seed);
-          if (!have || d < pulled_d) {
-            pulled = p;
-            pulled_d = d;
-            have = true;
-          }
-        }
-      }
-      if (have) {
-        out = pulled;
-        return true;
-      }
-    }
-    return false;
-  }
-
-  /// Stage 3 (see search). Out of line: its candidates are not under stage 4's.
-  [[gnu::noinline]] bool scan(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
-                              bool tracking, int& spent, Candidate& best_any,
-                              Candidate& found) const noexcept {
-    // 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
-    //    first). Cold: the nearest feasible branch of the first sample that has one. Warm
-    //    (tracking, but the local search failed): every sample, and the feasible answer
-    //    nearest q_prev, so the unavoidable jump is as small as the grid (and the budget)
-    //    allows.
-    bool have_nearest = false;
-    S nearest_d = S(0);
-    std::array<Candidate, tiago_ik_detail::kBranches> all{};
-    const int n = config_.scan_intervals;
-    for (int k = -1; k <= n && spent < config_.max_evaluations; ++k) {
-      const S q1 = k < 0 ? seed[0] : grid_q1(bit_reversed(k, n));
-      spent += 1 + tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
-      for (const Candidate& c : all) {
-        if (c.score() > best_any.score()) {
-          best_any = c;
-        }
-        if (c.feasible()) {
-          const S d = tiago_ik_detail::distance2(c.q, seed);
-          if (!have_nearest || d < nearest_d) {
-            found = c;
-            nearest_d = d;
-            have_nearest = true;
-          }
-        }
-      }
-      if (have_nearest && !tracking) {
+  /// The work units (see kHalfSampleUnits) of the job's next step.
+  int step_units(const Job& j) const noexcept {
+    switch (j.stage_) {
+      case Stage::kLocal:
+        return 1 + config_.bisection_steps;
+      case Stage::kBestAt:
+      case Stage::kScan:
+      case Stage::kRank:
+        return j.sample_.next == 0 ? kElbowUnits : kHalfUnits;
+      case Stage::kGolden:
+        return j.golden_.step < 0 ? 2 : 1;
+      case Stage::kNearest:
+        return kDlsIterationUnits;
+      case Stage::kIdle:
+      case Stage::kWarm:
+      case Stage::kDone:
         break;
-      }
     }
-    return have_nearest;
+    return 1;
   }
 
-  /// Stage 4's ranking (see search): the grid walked in natural order, every branch's
-  /// local maxima of the score offered to `ranked`. Out of line, like scan.
-  [[gnu::noinline]] void rank_windows(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
-                                      int& spent, Ranked& ranked) const noexcept {
-    std::array<Candidate, tiago_ik_detail::kBranches> all{};
+  void step(Job& j) const noexcept {
+    switch (j.stage_) {
+      case Stage::kWarm:
+        return warm_step(j);
+      case Stage::kBestAt:
+        return best_at_step(j);
+      case Stage::kLocal:
+        return local_step(j);
+      case Stage::kScan:
+        return scan_step(j);
+      case Stage::kRank:
+        return rank_step(j);
+      case Stage::kGolden:
+        return golden_step(j);
+      case Stage::kNearest:
+        return nearest_step(j);
+      case Stage::kIdle:
+      case Stage::kDone:
+        break;
+    }
+  }
+
+  // ---- Stage steps. Each is one slice-able step of the search; together they are the
+  // ---- search the file comment describes, in that order.
+
+  /// 1. Warm: the branch q_prev is on, at q_prev's q1 (one branch's work). q1 stays where
+  ///    it is until a limit or the reach boundary comes within limit_band_rad: a target
+  ///    that moved along a path with q1 fixed is tracked exactly, a still one keeps the arm
+  ///    still, and the other joints take the motion.
+  ///    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
+  ///    q1 so that paths through the wrist singularity pass near it instead of through it.)
+  [[gnu::noinline]] void warm_step(Job& j) const noexcept {
+    j.spent_ = 1;
+    j.warm_ = tiago_ik_detail::solve_nearest(geo_, j.target_, j.seed_[0], j.seed_);
+    j.tracking_ = max_step(j.warm_.q, j.seed_) <= warm_jump_;
+    if (j.warm_.feasible() && j.tracking_ && !(j.warm_.score() < band_)) {
+      return finish(j, j.warm_.q);
+    }
+    // Out of the elbow's reach for every q1 (closed form): straight to the nearest pose.
+    const tiago_ik_detail::ElbowReach<S> reach =
+        tiago_ik_detail::elbow_reach(geo_, j.target_.wrist);
+    if (!reach.reachable) {
+      if (j.tracking_) {
+        return begin_nearest(j, j.warm_);
+      }
+      begin_sample(j, reach.best_q1);
+      j.stage_ = Stage::kBestAt;
+      return;
+    }
+    j.found_ = Candidate{};
+    j.best_any_ = j.warm_;
+    if (!j.tracking_) {
+      return begin_scan(j);
+    }
+    j.k_ = 1;
+    j.side_ = 0;
+    j.have_ = false;
+    j.stage_ = Stage::kLocal;
+    if (config_.local_steps < 1) {
+      end_local(j);
+    }
+  }
+
+  /// The complete candidate of best score among the 8 branches at the elbow's best q1 (the
+  /// nearest pose's start when the target is out of the elbow's reach): one sample.
+  void best_at_step(Job& j) const noexcept {
+    if (!sample_step(j)) {
+      return;
+    }
+    Candidate best =
+        tiago_ik_detail::solve_branch(geo_, j.target_, j.sample_.q1, std::uint8_t{0}, j.seed_);
+    for (const Candidate& c : j.sample_.all) {
+      if (c.complete && c.score() > best.score()) {
+        best = c;
+      }
+    }
+    begin_nearest(j, best);
+  }
+
+  /// 2. Local: the same branch with q1 stepped outward from q_prev[0] (the target moved a
+  ///    little and a joint limit or the reach boundary came within `limit_band_rad` of
+  ///    score); the first qualifying step is pulled back toward q_prev[0] by bisection,
+  ///    keeping min(band, its score). Near a limit q1 so follows the band's edge every tick
+  ///    instead of sticking and slipping (a stick-slip q1 made the other joints alternate).
+  ///    Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
+  ///    (taking the first side would let q1 zig-zag between the two band edges). One step:
+  ///    one side of one k.
+  void local_step(Job& j) const noexcept {
+    const S sign = j.side_ == 0 ? S(1) : S(-1);
+    const S from = j.seed_[0] + sign * local_step_ * S(j.k_ - 1);
+    const S q1 = j.seed_[0] + sign * local_step_ * S(j.k_);
+    if (!(q1 > geo_.hi[0] || q1 < geo_.lo[0])) {
+      const Candidate c = tiago_ik_detail::solve_branch(geo_, j.target_, q1, j.warm_.branch, j.seed_);
+      ++j.spent_;
+      if (c.feasible() && max_step(c.q, j.seed_) <= warm_jump_ &&
+          (!(c.score() < band_) || !j.warm_.feasible())) {
+        const Candidate p = pull_toward(j, c, from);
+        const S d = tiago_ik_detail::distance2(p.q, j.seed_);
+        if (!j.have_ || d < j.best_d_) {
+          j.found_ = p;
+          j.best_d_ = d;
+          j.have_ = true;
+        }
+      }
+    }
+    if (j.side_ == 0) {
+      j.side_ = 1;
+      return;
+    }
+    j.side_ = 0;
+    if (j.have_) {
+      return finish(j, j.found_.q);
+    }
+    if (++j.k_ > config_.local_steps) {
+      end_local(j);
+    }
+  }
+
+  /// No step of q1 qualified.
+  void end_local(Job& j) const noexcept {
+    if (j.warm_.feasible()) {
+      return finish(j, j.warm_.q);  // inside the band, but no step does better
+    }
+    begin_scan(j);
+  }
+
+  /// 3. Global scan, coarse to fine over q1's whole range (bit-reversed order, q_prev[0]
+  ///    first). Cold: the nearest feasible branch of the first sample that has one. Warm
+  ///    (tracking, but the local search failed): every sample, and the feasible answer
+  ///    nearest q_prev, so the unavoidable jump is as small as the grid (and the budget)
+  ///    allows. One step: a sample's elbow stage or one of its elbow solutions.
+  void begin_scan(Job& j) const noexcept {
+    j.have_ = false;
+    j.best_d_ = S(0);
+    j.sample_.all = {};
+    j.k_ = -1;
+    j.stage_ = Stage::kScan;
+    next_scan_sample(j);
+  }
+
+  void next_scan_sample(Job& j) const noexcept {
     const int n = config_.scan_intervals;
-    // Sample m's neighbours: window[0] holds m - 1, window[1] m, all[] m + 1.
-    using Row = std::array<S, tiago_ik_detail::kBranches>;
-    std::array<Row, 2> window{};
-    for (int k = 0; k <= n + 1; ++k) {
-      if (k <= n) {
-        if (spent >= config_.max_evaluations) {
-          break;
-        }
-        spent += 1 + tiago_ik_detail::solve_all(geo_, t, grid_q1(k), seed, all);
-      }
-      const int m = k - 1;  // the sample whose neighbours are now known
-      for (std::uint8_t b = 0; m >= 0 && b < tiago_ik_detail::kBranches; ++b) {
-        const S sc = window[1][b];
-        const bool left_ok = m == 0 || !(window[0][b] > sc);
-        const bool right_ok = m == n || !(all[b].score() > sc);
-        if (left_ok && right_ok) {
-          ranked.offer(sc, static_cast<std::uint8_t>(m), b);
-        }
-      }
-      window[0] = window[1];
-      for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
-        window[1][b] = all[b].score();
-      }
+    if (j.k_ > n || j.spent_ >= config_.max_evaluations) {
+      return end_scan(j);
     }
+    begin_sample(j, j.k_ < 0 ? j.seed_[0] : grid_q1(bit_reversed(j.k_, n)));
   }
 
-  /// Stages 3 and 4 (see solve): true with `found` feasible, else `best_any` is the best
-  /// candidate seen. At most config_.max_evaluations branch evaluations in all (`spent`
-  /// counts them). Out of line so that its frame is not under stage 5's.
-  [[gnu::noinline]] bool search(const tiago_ik_detail::WristTarget<S>& t, const Joints& seed,
-                                bool tracking, int& spent, Candidate& best_any,
-                                Candidate& found) const noexcept {
-    if (scan(t, seed, tracking, spent, best_any, found)) {
-      return true;
+  void scan_step(Job& j) const noexcept {
+    if (!sample_step(j)) {
+      return;
     }
+    j.spent_ += 1 + j.sample_.complete;
+    for (const Candidate& c : j.sample_.all) {
+      if (c.score() > j.best_any_.score()) {
+        j.best_any_ = c;
+      }
+      if (c.feasible()) {
+        const S d = tiago_ik_detail::distance2(c.q, j.seed_);
+        if (!j.have_ || d < j.best_d_) {
+          j.found_ = c;
+          j.best_d_ = d;
+          j.have_ = true;
+        }
+      }
+    }
+    if (j.have_ && !j.tracking_) {
+      return end_scan(j);
+    }
+    ++j.k_;
+    next_scan_sample(j);
+  }
 
+  void end_scan(Job& j) const noexcept {
+    if (j.have_) {
+      return finish(j, j.found_.q);
+    }
     // 4. Windows narrower than the grid step: each branch's local maxima of the score along
     //    the grid, best first, are refined by golden-section search on their two intervals.
     //    The grid is walked again in natural order with a three-sample window (no table of
-    //    every sample's scores: that was 4 KB of stack); a budget cut leaves the maxima
-    //    found so far.
-    Ranked ranked{};
-    rank_windows(t, seed, spent, ranked);
-    const std::size_t refine = ranked.count < static_cast<std::size_t>(config_.golden_candidates)
-                                   ? ranked.count
-                                   : static_cast<std::size_t>(config_.golden_candidates);
-    for (std::size_t i = 0; i < refine && spent < config_.max_evaluations; ++i) {
-      const Candidate c = golden_max(t, grid_q1(ranked.sample[i]), ranked.branch[i], seed, spent);
-      if (c.feasible()) {
-        found = c;
-        return true;
+    //    every sample's scores); a budget cut leaves the maxima found so far.
+    j.ranked_ = typename Job::Ranked{};
+    j.window_ = {};
+    j.sample_.all = {};
+    j.k_ = 0;
+    j.stage_ = Stage::kRank;
+    next_rank_sample(j);
+  }
+
+  /// Stage 4's ranking: sample k is evaluated (unless k = n + 1), then sample k - 1, whose
+  /// neighbours are now known, offers its local maxima. Steps as in the scan.
+  void next_rank_sample(Job& j) const noexcept {
+    const int n = config_.scan_intervals;
+    while (j.k_ <= n + 1) {
+      if (j.k_ <= n) {
+        if (j.spent_ >= config_.max_evaluations) {
+          break;
+        }
+        begin_sample(j, grid_q1(j.k_));
+        return;
       }
-      if (c.score() > best_any.score()) {
-        best_any = c;
+      offer_maxima(j);  // k = n + 1: the last sample, no evaluation
+    }
+    begin_golden(j);
+  }
+
+  void rank_step(Job& j) const noexcept {
+    if (!sample_step(j)) {
+      return;
+    }
+    j.spent_ += 1 + j.sample_.complete;
+    offer_maxima(j);
+    next_rank_sample(j);
+  }
+
+  /// Sample k - 1 offers the branches whose score is a local maximum along the grid; the
+  /// window moves on by one sample.
+  void offer_maxima(Job& j) const noexcept {
+    const int n = config_.scan_intervals;
+    const int m = j.k_ - 1;  // the sample whose neighbours are now known
+    const auto& all = j.sample_.all;
+    for (std::uint8_t b = 0; m >= 0 && b < tiago_ik_detail::kBranches; ++b) {
+      const S sc = j.window_[1][b];
+      const bool left_ok = m == 0 || !(j.window_[0][b] > sc);
+      const bool right_ok = m == n || !(all[b].score() > sc);
+      if (left_ok && right_ok) {
+        j.ranked_.offer(sc, static_cast<std::uint8_t>(m), b);
       }
     }
-    return false;
+    j.window_[0] = j.window_[1];
+    for (std::uint8_t b = 0; b < tiago_ik_detail::kBranches; ++b) {
+      j.window_[1][b] = all[b].score();
+    }
+    ++j.k_;
+  }
+
+  void begin_golden(Job& j) const noexcept {
+    const auto limit = static_cast<std::size_t>(config_.golden_candidates);
+    j.refine_count_ = j.ranked_.count < limit ? j.ranked_.count : limit;
+    j.refine_ = 0;
+    j.golden_.step = -1;
+    j.stage_ = Stage::kGolden;
+    if (!(j.refine_ < j.refine_count_ && j.spent_ < config_.max_evaluations)) {
+      begin_nearest(j, j.best_any_);
+    }
+  }
+
+  /// Golden-section maximisation of one branch's score over a ranked sample's
+  /// neighbourhood; stops at the first feasible point. One step: the bracket (two
+  /// evaluations), then one evaluation per section.
+  void golden_step(Job& j) const noexcept {
+    typename Job::Golden& g = j.golden_;
+    const S ratio = golden_ratio_;
+    if (g.step < 0) {
+      const S around = grid_q1(j.ranked_.sample[j.refine_]);
+      g.branch = j.ranked_.branch[j.refine_];
+      g.a = math::max(geo_.lo[0], around - step_);
+      g.b = math::min(geo_.hi[0], around + step_);
+      g.x1 = g.b - ratio * (g.b - g.a);
+      g.x2 = g.a + ratio * (g.b - g.a);
+      g.c1 = tiago_ik_detail::solve_branch(geo_, j.target_, g.x1, g.branch, j.seed_);
+      g.c2 = tiago_ik_detail::solve_branch(geo_, j.target_, g.x2, g.branch, j.seed_);
+      g.best = g.c1.score() > g.c2.score() ? g.c1 : g.c2;
+      j.spent_ += 2;
+      g.step = 0;
+    } else {
+      if (g.c1.score() > g.c2.score()) {
+        g.b = g.x2;
+        g.x2 = g.x1;
+        g.c2 = g.c1;
+        g.x1 = g.b - ratio * (g.b - g.a);
+        g.c1 = tiago_ik_detail::solve_branch(geo_, j.target_, g.x1, g.branch, j.seed_);
+      } else {
+        g.a = g.x1;
+        g.x1 = g.x2;
+        g.c1 = g.c2;
+        g.x2 = g.a + ratio * (g.b - g.a);
+        g.c2 = tiago_ik_detail::solve_branch(geo_, j.target_, g.x2, g.branch, j.seed_);
+      }
+      ++g.step;
+      ++j.spent_;
+    }
+    // The loop test of the next section (or the end of this pair).
+    if (g.step < config_.golden_steps && j.spent_ < config_.max_evaluations) {
+      for (const Candidate* c : {&g.c1, &g.c2}) {
+        if (c->score() > g.best.score()) {
+          g.best = *c;
+        }
+      }
+      if (!g.best.feasible()) {
+        return;  // the next section
+      }
+    }
+    if (g.best.feasible()) {
+      return finish(j, g.best.q);
+    }
+    if (g.best.score() > j.best_any_.score()) {
+      j.best_any_ = g.best;
+    }
+    g.step = -1;
+    ++j.refine_;
+    if (!(j.refine_ < j.refine_count_ && j.spent_ < config_.max_evaluations)) {
+      begin_nearest(j, j.best_any_);
+    }
+  }
+
+  /// 5. Nothing exact inside the limits: a fixed number of DLS iterations (joint limits
+  ///    enforced throughout) from `start`, the nearest reachable pose (kOutOfReach or
+  ///    kOrientationUnreachable; kSolved if it converges). One step: one iteration.
+  void begin_nearest(Job& j, const Candidate& start) const noexcept {
+    start_point(j, start);
+    j.dls_iteration_ = 0;
+    j.stage_ = Stage::kNearest;
+    if (dls_.iterations <= 0) {
+      finish(j, j.dls_q_);
+    }
+  }
+
+  /// The DLS start: `start` completed (its branch at its q1) and clamped into the limits.
+  void start_point(Job& j, Candidate start) const noexcept {
+    if (!start.complete) {
+      start = tiago_ik_detail::solve_branch(geo_, j.target_, start.q[0], start.branch, j.seed_);
+    }
+    for (std::size_t i = 0; i < 7; ++i) {
+      j.dls_q_[i] = math::clamp(start.q[i], chain_.lower(i), chain_.upper(i));
+    }
+  }
+
+  /// conclude's last resort: `c` as a nearest pose, without iterations.
+  void settle(Job& j, const Candidate& c) const noexcept {
+    start_point(j, c);
+    finish(j, j.dls_q_);
+  }
+
+  void nearest_step(Job& j) const noexcept {
+    const bool more = dls_iteration(chain_, j.goal_, j.dls_q_, dls_, S(0), tol_);
+    if (!more || ++j.dls_iteration_ >= dls_.iterations) {
+      finish(j, j.dls_q_);
+    }
+  }
+
+  // ---- Shared pieces.
+
+  void begin_sample(Job& j, S q1) const noexcept {
+    j.sample_.q1 = q1;
+    j.sample_.next = 0;
+    j.sample_.complete = 0;
+  }
+
+  /// The next step of the current sample (the elbow stage, then each elbow solution that is
+  /// not cut at once); true once all 8 branches are known.
+  bool sample_step(Job& j) const noexcept {
+    typename Job::Sample& s = j.sample_;
+    if (s.next == 0) {
+      s.elbow = tiago_ik_detail::elbow_stage(geo_, j.target_.wrist, s.q1);
+    } else {
+      s.complete += solve_half(j, s.next - 1);
+    }
+    ++s.next;
+    // Cut elbow solutions cost next to nothing: they are not a step of their own.
+    while (s.next <= 2 && tiago_ik_detail::elbow_cut(geo_, s.elbow, half_index(s.next - 1))) {
+      s.complete += solve_half(j, s.next - 1);
+      ++s.next;
+    }
+    return s.next > 2;
+  }
+
+  static std::size_t half_index(int half) noexcept { return half == 0 ? 0U : 1U; }
+
+  int solve_half(Job& j, int half) const noexcept {
+    return tiago_ik_detail::solve_half(geo_, j.target_, j.sample_.q1, j.sample_.elbow,
+                                       half_index(half), j.seed_, j.sample_.all);
+  }
+
+  /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
+  /// keeping a score of min(limit band, its score): q1 moves no further than it must.
+  Candidate pull_toward(Job& j, const Candidate& feasible, S from) const noexcept {
+    const S keep = math::min(band_, feasible.score());
+    Candidate best = feasible;
+    S in = feasible.q[0];
+    S out = from;
+    for (int i = 0; i < config_.bisection_steps; ++i) {
+      const S mid = (in + out) / S(2);
+      const Candidate c =
+          tiago_ik_detail::solve_branch(geo_, j.target_, mid, feasible.branch, j.seed_);
+      ++j.spent_;
+      if (c.feasible() && !(c.score() < keep)) {
+        best = c;
+        in = mid;
+      } else {
+        out = mid;
+      }
+    }
+    return best;
+  }
+
+  /// The answer: `q` with its pose errors against the goal, and the status they give.
+  [[gnu::noinline]] void finish(Job& j, const Joints& q) const noexcept {
+    IkResult<S, 7>& r = j.result_;
+    r.q = q;
+    pose_error(chain_, q, j.goal_, r.position_error_m, r.orientation_error_rad);
+    r.status = classify(r.position_error_m, r.orientation_error_rad, tol_);
+    j.stage_ = Stage::kDone;
   }
 
   Joints sanitized(const Joints& q) const noexcept {
@@ -436,102 +878,6 @@ class TiagoArmIk {
     return m;
   }
 
-  /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
-  /// keeping a score of min(limit band, its score): q1 moves no further than it must.
-  Candidate pull_toward(const tiago_ik_detail::WristTarget<S>& t, const Candidate& feasible, S from,
-                        const Joints& seed, int& spent) const noexcept {
-    const S keep = math::min(band_, feasible.score());
-    Candidate best = feasible;
-    S in = feasible.q[0];
-    S out = from;
-    for (int i = 0; i < config_.bisection_steps; ++i) {
-      const S mid = (in + out) / S(2);
-      const Candidate c = tiago_ik_detail::solve_branch(geo_, t, mid, feasible.branch, seed);
-      ++spent;
-      if (c.feasible() && !(c.score() < keep)) {
-        best = c;
-        in = mid;
-      } else {
-        out = mid;
-      }
-    }
-    return best;
-  }
-
-  /// Golden-section maximisation of one branch's score over the sample's neighbourhood;
-  /// stops at the first feasible point.
-  Candidate golden_max(const tiago_ik_detail::WristTarget<S>& t, S around, std::uint8_t branch,
-                       const Joints& seed, int& spent) const noexcept {
-    const S ratio = golden_ratio_;
-    S a = math::max(geo_.lo[0], around - step_);
-    S b = math::min(geo_.hi[0], around + step_);
-    S x1 = b - ratio * (b - a);
-    S x2 = a + ratio * (b - a);
-    Candidate c1 = tiago_ik_detail::solve_branch(geo_, t, x1, branch, seed);
-    Candidate c2 = tiago_ik_detail::solve_branch(geo_, t, x2, branch, seed);
-    Candidate best = c1.score() > c2.score() ? c1 : c2;
-    spent += 2;
-    for (int i = 0; i < config_.golden_steps && spent < config_.max_evaluations; ++i, ++spent) {
-      for (const Candidate* c : {&c1, &c2}) {
-        if (c->score() > best.score()) {
-          best = *c;
-        }
-      }
-      if (best.feasible()) {
-        return best;
-      }
-      if (c1.score() > c2.score()) {
-        b = x2;
-        x2 = x1;
-        c2 = c1;
-        x1 = b - ratio * (b - a);
-        c1 = tiago_ik_detail::solve_branch(geo_, t, x1, branch, seed);
-      } else {
-        a = x1;
-        x1 = x2;
-        c1 = c2;
-        x2 = a + ratio * (b - a);
-        c2 = tiago_ik_detail::solve_branch(geo_, t, x2, branch, seed);
-      }
-    }
-    return best;
-  }
-
-  /// The complete candidate of best score among the 8 branches at q1. Out of line, like
-  /// nearest_pose: their tables are not in solve's frame, under every other stage.
-  [[gnu::noinline]] Candidate best_at(const tiago_ik_detail::WristTarget<S>& t, S q1,
-                                      const Joints& seed) const noexcept {
-    std::array<Candidate, tiago_ik_detail::kBranches> all{};
-    tiago_ik_detail::solve_all(geo_, t, q1, seed, all);
-    Candidate best = tiago_ik_detail::solve_branch(geo_, t, q1, 0, seed);
-    for (const Candidate& c : all) {
-      if (c.complete && c.score() > best.score()) {
-        best = c;
-      }
-    }
-    return best;
-  }
-
-  /// A fixed number of DLS iterations (joint limits enforced throughout) from `start`: the
-  /// nearest reachable pose, kOutOfReach or kOrientationUnreachable (kSolved if it converges).
-  [[gnu::noinline]] IkResult<S, 7> nearest_pose(const tiago_ik_detail::WristTarget<S>& t,
-                                                const math::Pose<S>& goal, const Joints& seed,
-                                                Candidate start) const noexcept {
-    if (!start.complete) {
-      start = tiago_ik_detail::solve_branch(geo_, t, start.q[0], start.branch, seed);
-    }
-    return dls_refine(chain_, goal, start.q, dls_, tol_);
-  }
-
-  [[gnu::noinline]] IkResult<S, 7> finish(const Joints& q,
-                                          const math::Pose<S>& goal) const noexcept {
-    IkResult<S, 7> r;
-    r.q = q;
-    pose_error(chain_, q, goal, r.position_error_m, r.orientation_error_rad);
-    r.status = classify(r.position_error_m, r.orientation_error_rad, tol_);
-    return r;
-  }
-
   ChainKinematics<S, 7> chain_;
   tiago_ik_detail::Geometry<S> geo_;
   TiagoIkConfig config_;
@@ -544,6 +890,14 @@ class TiagoArmIk {
   S rotation_tol_{};
   S golden_ratio_{};
   DlsConfig<S> dls_{};
+};
+
+/// TiagoArmIk with the microcontroller configuration (kTiagoMcuIkConfig).
+template <class S>
+class TiagoMcuArmIk : public TiagoArmIk<S> {
+ public:
+  explicit TiagoMcuArmIk(const robots::ArmSpec& spec) noexcept
+      : TiagoArmIk<S>(spec, kTiagoMcuIkConfig) {}
 };
 
 }  // namespace teleop::kinematics

@@ -337,16 +337,25 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   return c;
 }
 
-/// All 8 branches at q1 (out[b] is branch b). `ref` resolves the free angles at singularities.
-/// A subtree whose first joints already fail (elbow or shoulder out of reach, q4 or q2/q3
-/// outside the limits) is not finished: its candidates keep complete = false and a score
-/// that bounds the true one from above, which is all the scan and the ranking need.
-/// Returns the number of complete candidates (the work done, in branches).
+/// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
+/// given q1's elbow stage: half of solve_all, the step a sliced search takes. `ref`
+/// resolves the free angles at singularities. A subtree whose first joints already fail
+/// (elbow or shoulder out of reach, q4 or q2/q3 outside the limits) is not finished: its
+/// candidates keep complete = false and a score that bounds the true one from above, which
+/// is all the scan and the ranking need. Returns the number of complete candidates.
+/// The elbow solution `ie` leaves the elbow's reach or q4's limits: its 4 branches are cut
+/// at once (solve_half then costs next to nothing).
 template <class S>
-int solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<S>& ref,
-              std::array<Candidate<S>, kBranches>& out) noexcept {
-  int complete = 0;
-  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noexcept {
+  S m4 = S(0);
+  fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
+  return e.reach < S(0) || m4 < S(0);
+}
+
+template <class S>
+int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
+               std::size_t ie, const Joints<S>& ref,
+               std::array<Candidate<S>, kBranches>& out) noexcept {
   const auto partial = [&](std::size_t first, std::size_t stride, S margin, S reach) {
     for (std::size_t b = first; b < kBranches; b += stride) {
       out[b].q[0] = q1;
@@ -357,34 +366,33 @@ int solve_all(const Geometry<S>& g, const WristTarget<S>& t, S q1, const Joints<
     }
   };
   S m4 = S(0);
-  S m2 = S(0);
-  S m3 = S(0);
-  for (std::size_t ie = 0; ie < 2; ++ie) {
-    const S q4 = fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
-    if (e.reach < S(0) || m4 < S(0)) {
-      partial(ie, 2, m4, e.reach);
+  const S q4 = fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
+  if (e.reach < S(0) || m4 < S(0)) {
+    partial(ie, 2, m4, e.reach);
+    return 0;
+  }
+  int complete = 0;
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
+  const S reach = math::min(e.reach, sh.reach);
+  for (std::size_t is = 0; is < 2; ++is) {
+    S m2 = S(0);
+    S m3 = S(0);
+    const S q2 = fit_to_limits(sh.q2[is], g.lo[1], g.hi[1], m2);
+    const S q3 = fit_to_limits(sh.q3[is], g.lo[2], g.hi[2], m3);
+    const S m = math::min(m4, math::min(m2, m3));
+    if (reach < S(0) || m < S(0)) {
+      partial(ie | (is << 1U), 4, m, reach);
       continue;
     }
-    const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
-    const S reach = math::min(e.reach, sh.reach);
-    for (std::size_t is = 0; is < 2; ++is) {
-      const S q2 = fit_to_limits(sh.q2[is], g.lo[1], g.hi[1], m2);
-      const S q3 = fit_to_limits(sh.q3[is], g.lo[2], g.hi[2], m3);
-      const S m = math::min(m4, math::min(m2, m3));
-      if (reach < S(0) || m < S(0)) {
-        partial(ie | (is << 1U), 4, m, reach);
-        continue;
-      }
-      const M3<S> r4 = upper_arm_rotation(g, e.r1, q2, q3, q4);
-      const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
-      for (std::size_t iw = 0; iw < 2; ++iw) {
-        Candidate<S>& c = out[ie | (is << 1U) | (iw << 2U)];
-        c.q = {q1, q2, q3, q4, w.q5[iw], w.q6[iw], w.q7[iw]};
-        c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
-        c.complete = true;
-        finish(g, c, reach);
-        ++complete;
-      }
+    const M3<S> r4 = upper_arm_rotation(g, e.r1, q2, q3, q4);
+    const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+    for (std::size_t iw = 0; iw < 2; ++iw) {
+      Candidate<S>& c = out[ie | (is << 1U) | (iw << 2U)];
+      c.q = {q1, q2, q3, q4, w.q5[iw], w.q6[iw], w.q7[iw]};
+      c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+      c.complete = true;
+      finish(g, c, reach);
+      ++complete;
     }
   }
   return complete;

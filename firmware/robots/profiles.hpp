@@ -32,6 +32,26 @@ struct TiagoProfile {
   using ArmIk = kinematics::TiagoArmIk<S>;
 };
 
+/// TIAGo's loop on a microcontroller (Q16.16 on a 72 MHz Cortex-M3, docs/targets.md): the
+/// same robot and parameters, but each tick holds one arm's IK (the arms take turns, each
+/// command interpolated every tick toward its arm's latest answer) and a solve spends at
+/// most kTiagoMcuIkWork work units per IK tick, a longer one continuing on the arm's next
+/// IK tick. The worst tick is then bounded by the budget instead of by the search.
+inline constexpr int kTiagoMcuIkWork = 4;
+inline constexpr control::ControlParams kTiagoMcuParams = [] {
+  control::ControlParams p = kTiagoParams;
+  p.arm_ik_period_ticks = 2;
+  p.arm_ik_work_per_tick = kTiagoMcuIkWork;
+  return p;
+}();
+
+struct TiagoMcuProfile {
+  static constexpr const RobotSpec& kSpec = kTiagoSpec;
+  static constexpr control::ControlParams kParams = kTiagoMcuParams;
+  template <class S>
+  using ArmIk = kinematics::TiagoMcuArmIk<S>;
+};
+
 /// Unitree G1 upper body: no lift (the torso term of the damping rule never fires; the arm
 /// term does), walking base as a planar velocity; S-R-S seed + DLS refinement.
 struct G1Profile {

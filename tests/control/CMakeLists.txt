@@ -2,6 +2,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   input_mapping_test.cpp
   head_test.cpp
   arm_test.cpp
+  arm_schedule_test.cpp
   torso_base_test.cpp
   device_assist_test.cpp
   safety_test.cpp

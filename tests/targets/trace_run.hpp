@@ -1,5 +1,5 @@
 #pragma once
-// One trace run: Core<S, TiagoProfile> against the scripted operator and the trivial plant
+// One trace run: Core<S, TiagoMcuProfile> against the scripted operator and the trivial plant
 // for kTraceTicks ticks, hashing every command. The host test, the aarch64 run and the
 // Cortex-M images all call this, so the three hashes are of the same computation.
 
@@ -15,7 +15,7 @@
 namespace teleop::targets {
 
 template <class S>
-using TraceCore = control::Core<S, robots::TiagoProfile>;
+using TraceCore = control::Core<S, robots::TiagoMcuProfile>;
 
 template <class S>
 using TraceHal = hal::ScriptedHal<S, TraceScript<S>, hal::TraceHashSink>;
