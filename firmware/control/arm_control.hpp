@@ -370,8 +370,8 @@ class ArmController {
   bool hold_mode_;
   bool forward_extension_;
   S scale_, jump_m_, ik_jump_, delta_arm_, limit_margin_;
-  int ik_period_;  ///< ticks per IK tick of this arm
-  int ik_work_;    ///< work units per IK tick (0: unbounded)
+  int ik_period_;            ///< ticks per IK tick of this arm
+  int ik_work_;              ///< work units per IK tick (0: unbounded)
   math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
   math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
   /// torso_rot_ is exactly the identity (TIAGo) and S is fixed point: track skips it
@@ -394,14 +394,14 @@ class ArmController {
   math::Pose<S> origin_e_{};
   ArmJoints<S> extension_q_{};  ///< the joints extension_m_ belongs to (set in the constructor)
   S extension_m_{};
-  Job job_{};                       ///< the solve's search state (sliced solvers; off the stack)
-  bool pending_ = false;            ///< job_ continues on the next IK tick
-  math::Pose<S> target_{};          ///< the hand target of the latest (or pending) solve
-  ArmJoints<S> goal_{};             ///< the accepted answer the command glides toward
-  bool has_goal_ = false;           ///< goal_ is the latest solve's accepted answer
-  int glide_left_ = 0;              ///< ticks of the glide still to go
+  Job job_{};               ///< the solve's search state (sliced solvers; off the stack)
+  bool pending_ = false;    ///< job_ continues on the next IK tick
+  math::Pose<S> target_{};  ///< the hand target of the latest (or pending) solve
+  ArmJoints<S> goal_{};     ///< the accepted answer the command glides toward
+  bool has_goal_ = false;   ///< goal_ is the latest solve's accepted answer
+  int glide_left_ = 0;      ///< ticks of the glide still to go
   kinematics::IkStatus last_status_ = kinematics::IkStatus::kSolved;
-  bool last_reach_ = false;         ///< the last solve raised the reach flag
+  bool last_reach_ = false;  ///< the last solve raised the reach flag
 };
 
 }  // namespace teleop::control

@@ -43,7 +43,8 @@ class Core {
   static constexpr ControlParams kParams = Profile::kParams;
   static constexpr double kPeriodS = 1.0 / kParams.tick_rate_hz;
   static constexpr std::uint32_t kIkPeriod =
-      kParams.arm_ik_period_ticks < 1 ? 1U : static_cast<std::uint32_t>(kParams.arm_ik_period_ticks);
+      kParams.arm_ik_period_ticks < 1 ? 1U
+                                      : static_cast<std::uint32_t>(kParams.arm_ik_period_ticks);
   /// Ticks without a new sample before the link counts as lost (100 ms at 500 Hz = 50).
   static constexpr std::uint32_t kTimeoutTicks =
       math::round_to_u32(kParams.input_timeout_s * kParams.tick_rate_hz);

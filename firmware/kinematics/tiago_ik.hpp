@@ -291,8 +291,9 @@ class TiagoArmIk {
   }
 
   /// conclude(job) would answer with joints that solve the target inside the limits (an
-  /// answer found, or the warm one), or with the DLS iterate of a nearest pose: stopping
-  /// now loses only optimality. False while the search has nothing usable yet.
+  /// answer found, or the warm one), or with an iterate of the nearest pose's DLS (each a
+  /// nearest pose of its own): stopping now loses only optimality. False while the search
+  /// has nothing usable yet.
   bool has_answer(const Job& job) const noexcept {
     switch (job.stage_) {
       case Stage::kLocal:
@@ -497,7 +498,8 @@ class TiagoArmIk {
     const S from = j.seed_[0] + sign * local_step_ * S(j.k_ - 1);
     const S q1 = j.seed_[0] + sign * local_step_ * S(j.k_);
     if (!(q1 > geo_.hi[0] || q1 < geo_.lo[0])) {
-      const Candidate c = tiago_ik_detail::solve_branch(geo_, j.target_, q1, j.warm_.branch, j.seed_);
+      const Candidate c =
+          tiago_ik_detail::solve_branch(geo_, j.target_, q1, j.warm_.branch, j.seed_);
       ++j.spent_;
       if (c.feasible() && max_step(c.q, j.seed_) <= warm_jump_ &&
           (!(c.score() < band_) || !j.warm_.feasible())) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -78,17 +79,28 @@ TEST(FixedIk, TiagoIkInQ16_ReachesTheFormatsAccuracy_OverTheWorkspace) {
 }
 
 #if defined(TELEOP_FIXED_HAVE_TRACE)
-TEST(FixedLoop, CoreInQ16_TracksCoreInDouble_OnTheTargetTrace) {
+/// How closely Core<Q16.16, Profile> follows Core<double, TiagoProfile> (the reference loop)
+/// over the target trace: tool point distances of every tick and arm, and the largest head,
+/// torso and base differences.
+struct Lockstep {
+  std::vector<double> tool;    ///< the session (ticks before targets::kStressFromTick)
+  std::vector<double> stress;  ///< the stress segment
+  double head = 0.0;
+  double torso = 0.0;
+  double base = 0.0;
+  int grip_mismatch = 0;
+};
+
+template <class Profile>
+Lockstep lockstep() {
   using S = Q;
-  static targets::TraceCore<double> core_d;
-  static targets::TraceCore<S> core_q;
+  static control::Core<double, robots::TiagoProfile> core_d;
+  static control::Core<S, Profile> core_q;
   static auto hal_d = targets::make_trace_hal<double>();
   static auto hal_q = targets::make_trace_hal<S>();
   const kinematics::ChainKinematics<double, 7> fk0(robots::kTiagoSpec.arms[0]);
   const kinematics::ChainKinematics<double, 7> fk1(robots::kTiagoSpec.arms[1]);
-  std::vector<double> tool;
-  double head = 0.0, torso = 0.0, base = 0.0;
-  int grip_mismatch = 0;
+  Lockstep r;
   for (std::uint32_t t = 0; t < targets::kTraceTicks; ++t) {
     hal::run_ticks(core_d, hal_d, 1);
     hal::run_ticks(core_q, hal_q, 1);
@@ -101,32 +113,61 @@ TEST(FixedLoop, CoreInQ16_TracksCoreInDouble_OnTheTargetTrace) {
         qb[j] = static_cast<double>(b.arm_q_rad[i][j]);
       }
       const auto& fk = i == 0 ? fk0 : fk1;
-      tool.push_back((fk.fk(qa).translation - fk.fk(qb).translation).norm());
-      head = std::max(
-          head, std::fabs(a.head_pan_tilt_rad[i] - static_cast<double>(b.head_pan_tilt_rad[i])));
-      grip_mismatch += a.gripper_closed[i] != b.gripper_closed[i] ? 1 : 0;
+      const double d = (fk.fk(qa).translation - fk.fk(qb).translation).norm();
+      (t < targets::kStressFromTick ? r.tool : r.stress).push_back(d);
+      r.head = std::max(
+          r.head, std::fabs(a.head_pan_tilt_rad[i] - static_cast<double>(b.head_pan_tilt_rad[i])));
+      r.grip_mismatch += a.gripper_closed[i] != b.gripper_closed[i] ? 1 : 0;
     }
-    torso = std::max(torso, std::fabs(a.torso_lift_m - static_cast<double>(b.torso_lift_m)));
-    base = std::max({base, std::fabs(a.base.vx_mps - static_cast<double>(b.base.vx_mps)),
-                     std::fabs(a.base.vy_mps - static_cast<double>(b.base.vy_mps)),
-                     std::fabs(a.base.wz_radps - static_cast<double>(b.base.wz_radps))});
+    r.torso = std::max(r.torso, std::fabs(a.torso_lift_m - static_cast<double>(b.torso_lift_m)));
+    r.base = std::max({r.base, std::fabs(a.base.vx_mps - static_cast<double>(b.base.vx_mps)),
+                       std::fabs(a.base.vy_mps - static_cast<double>(b.base.vy_mps)),
+                       std::fabs(a.base.wz_radps - static_cast<double>(b.base.wz_radps))});
   }
-  RecordProperty("tool_median_m", std::to_string(quantile(tool, 0.5)));
-  RecordProperty("tool_p99_m", std::to_string(quantile(tool, 0.99)));
-  RecordProperty("tool_max_m", std::to_string(quantile(tool, 1.0)));
-  RecordProperty("head_max_rad", std::to_string(head));
-  RecordProperty("torso_max_m", std::to_string(torso));
-  RecordProperty("base_max", std::to_string(base));
+  ::testing::Test::RecordProperty("tool_median_m", std::to_string(quantile(r.tool, 0.5)));
+  ::testing::Test::RecordProperty("tool_p90_m", std::to_string(quantile(r.tool, 0.9)));
+  ::testing::Test::RecordProperty("tool_p99_m", std::to_string(quantile(r.tool, 0.99)));
+  ::testing::Test::RecordProperty("tool_max_m", std::to_string(quantile(r.tool, 1.0)));
+  ::testing::Test::RecordProperty("head_max_rad", std::to_string(r.head));
+  ::testing::Test::RecordProperty("torso_max_m", std::to_string(r.torso));
+  ::testing::Test::RecordProperty("base_max", std::to_string(r.base));
+  ::testing::Test::RecordProperty("stress_tool_median_m", std::to_string(quantile(r.stress, 0.5)));
+  ::testing::Test::RecordProperty("stress_tool_max_m", std::to_string(quantile(r.stress, 1.0)));
+  for (const auto* v : {&r.tool, &r.stress}) {
+    std::printf("[ lockstep %s ] tool median %.2f mm, p90 %.2f mm, p99 %.1f mm, max %.1f mm\n",
+                v == &r.tool ? "session" : "stress", 1e3 * quantile(*v, 0.5),
+                1e3 * quantile(*v, 0.9), 1e3 * quantile(*v, 0.99), 1e3 * quantile(*v, 1.0));
+  }
+  return r;
+}
+
+TEST(FixedLoop, CoreInQ16_TracksCoreInDouble_OnTheTargetTrace) {
+  const Lockstep r = lockstep<robots::TiagoProfile>();
   // The two loops see the same operator (scripted in each scalar) and differ by the format's
   // rounding, amplified where the joint rate limit is active or the solver's discrete choices
   // (branch, out-of-reach answer) differ. Only the median is asserted: the tail belongs to
-  // the double reference, whose choices differ between libms (x86-64: p99 0.8 mm, max 6 mm;
-  // aarch64: p99 41 mm, max 51 mm), while the Q16.16 run is bit-identical on both.
-  EXPECT_EQ(grip_mismatch, 0);
-  EXPECT_LE(quantile(tool, 0.5), 2e-3);
-  EXPECT_LE(head, 1e-2);
-  EXPECT_LE(torso, 1e-2);
-  EXPECT_LE(base, 1e-2);
+  // the double reference, whose choices differ between libms (x86-64 and aarch64 differ in
+  // the stress segment), while the Q16.16 run is bit-identical on both.
+  EXPECT_EQ(r.grip_mismatch, 0);
+  EXPECT_LE(quantile(r.tool, 0.5), 2e-3);
+  EXPECT_LE(r.head, 1e-2);
+  EXPECT_LE(r.torso, 1e-2);
+  EXPECT_LE(r.base, 1e-2);
+}
+
+TEST(FixedLoop, McuProfileInQ16_TracksTheFullLoopInDouble_OnTheTargetTrace) {
+  // The microcontroller schedule (arms taking turns, the command gliding one tick behind,
+  // a 4-unit search per IK tick) against the full double loop: the session follows it
+  // within millimetres (x86-64: median 0.7 mm, max 19 mm). In the stress segment the two
+  // part ways by design and are only recorded: out of reach the bounded DLS settles on
+  // another nearest pose (about 5 cm apart), and the 3 m/s swing leaves the left arm
+  // elsewhere when its clutch re-engages (relative control keeps that offset).
+  const Lockstep r = lockstep<robots::TiagoMcuProfile>();
+  EXPECT_EQ(r.grip_mismatch, 0);
+  EXPECT_LE(quantile(r.tool, 0.5), 3e-3);
+  EXPECT_LE(r.head, 1e-2);
+  EXPECT_LE(r.torso, 1e-2);
+  EXPECT_LE(r.base, 1e-2);
 }
 #endif
 

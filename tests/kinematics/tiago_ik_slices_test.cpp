@@ -50,7 +50,7 @@ std::vector<Problem<S>> problems(const TiagoArmIk<S>& ik, int n) {
   for (int i = 0; i < n; ++i) {
     const auto q = random_in_limits(chain, rng);
     const math::Pose<S> target = chain.fk(q);
-    out.push_back({target, q});              // warm
+    out.push_back({target, q});               // warm
     out.push_back({target, ik.mid_range()});  // cold
     auto at_limit = q;
     at_limit[static_cast<std::size_t>(i % 7)] = chain.upper(static_cast<std::size_t>(i % 7));

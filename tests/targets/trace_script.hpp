@@ -14,8 +14,14 @@
 
 namespace teleop::targets {
 
-/// Ticks of one trace run (4 s at 500 Hz).
-inline constexpr std::uint32_t kTraceTicks = 2000;
+/// Ticks of one trace run (6 s at 500 Hz): the session, then the stress segment.
+inline constexpr std::uint32_t kTraceTicks = 3000;
+/// From this tick on the operator does what makes a tick expensive or a command unsafe
+/// (docs/targets.md): the right hand reaches 1 m past the arm's reach and back (nearest
+/// poses), the left hand swings a 25 cm circle at 3 m/s while twisting (far beyond the
+/// joints' speed limits: the command lags and the solver searches), then sends an invalid
+/// orientation (tracking loss), and its clutch is pressed again.
+inline constexpr std::uint32_t kStressFromTick = 2000;
 
 /// The robot at rest: arms at home, grippers open, head level, torso down, nothing in sight.
 template <class S, class Profile = robots::TiagoProfile>
@@ -66,6 +72,9 @@ struct TraceScript {
       h.grip = 20 <= tick ? S(1) : S(0);
     }
     in.hands[1].trigger = (600 <= tick && tick < 900) ? S(1) : S(0);
+    if (kStressFromTick <= tick) {
+      stress(tick - kStressFromTick, in);
+    }
 
     // Pads: a torso step up (right pad up, clicked), then the base forward (left pad)
     // while turning (right pad sideways).
@@ -78,6 +87,27 @@ struct TraceScript {
       in.hands[0].pad_pressed = true;
       in.hands[1].pad = {from_double<S>(0.9), S(0)};
       in.hands[1].pad_pressed = true;
+    }
+  }
+
+  /// The stress segment (see kStressFromTick), k ticks into it.
+  static void stress(std::uint32_t k, hal::OperatorInput<S>& in) noexcept {
+    using math::from_double;
+    // Right: 3 mm a tick forward (OpenXR -z) for 400 ticks, held, then back.
+    const std::uint32_t out = k < 400 ? k : (k < 600 ? 400 : (k < 1000 ? 1000 - k : 0));
+    in.hands[1].pose.pose.position_m[2] -= from_double<S>(0.003) * S(static_cast<int>(out));
+    // Left: a 25 cm circle every 250 ticks (3.1 m/s), twisting +-1 rad about its axis.
+    if (k < 500) {
+      const S a = S(static_cast<int>(k % 250u)) * from_double<S>(2.0 * 3.14159265358979 / 250.0);
+      auto& p = in.hands[0].pose.pose;
+      p.position_m[0] += from_double<S>(0.25) * (math::cos(a) - S(1));
+      p.position_m[1] += from_double<S>(0.25) * math::sin(a);
+      const S half = from_double<S>(0.5) * math::sin(a);
+      p.orientation_wxyz = {math::cos(half), S(0), S(0), math::sin(half)};
+    } else if (k < 600) {
+      in.hands[0].pose.pose.orientation_wxyz = {S(0), S(0), S(0), S(0)};  // invalid
+    } else if (k < 620) {
+      in.hands[0].grip = S(0);  // released, then pressed again: engaged anew
     }
   }
 };
