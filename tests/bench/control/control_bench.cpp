@@ -1,10 +1,12 @@
 // BM_Tick/<profile>/<scalar>: one full Core tick with both arms engaged and moving, the
 // base driven and the head turning (the scan is static, as between two LiDAR frames).
+// tiago_mcu is robots::TiagoMcuProfile (each tick solves one arm's IK).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "firmware/control/core.hpp"
+#include "firmware/math/fixed_point.hpp"
 #include "firmware/robots/profiles.hpp"
 
 namespace {
@@ -68,6 +70,10 @@ void BM_Tick(benchmark::State& bs) {
 
 BENCHMARK(BM_Tick<double, robots::TiagoProfile>)->Name("BM_Tick/tiago/double");
 BENCHMARK(BM_Tick<float, robots::TiagoProfile>)->Name("BM_Tick/tiago/float");
+BENCHMARK(BM_Tick<math::Q16_16, robots::TiagoProfile>)->Name("BM_Tick/tiago/q16");
+// The microcontroller schedule (arms taking turns, 4 work units per IK tick) on the host.
+BENCHMARK(BM_Tick<math::Q16_16, robots::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/q16");
+BENCHMARK(BM_Tick<double, robots::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/double");
 BENCHMARK(BM_Tick<double, robots::G1Profile>)->Name("BM_Tick/g1/double");
 BENCHMARK(BM_Tick<float, robots::G1Profile>)->Name("BM_Tick/g1/float");
 BENCHMARK(BM_Tick<double, robots::SrsProfile>)->Name("BM_Tick/srs/double");
