@@ -14,7 +14,9 @@
 //      best local maxima (per branch, along the grid) finds windows narrower than a step;
 //   5. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
 //      best candidate (kOutOfReach or kOrientationUnreachable).
-// Every loop has a compile-time or configured bound; there is no randomness.
+// Every loop has a compile-time or configured bound; there is no randomness. The search is
+// a sequence of small steps over a caller-owned TiagoIkJob (tiago_ik_job.hpp), so that it can
+// be cut into slices (start / resume / has_answer / conclude) for a tick's work budget.
 
 #include <array>
 #include <cstddef>
@@ -24,182 +26,12 @@
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
+#include "firmware/kinematics/tiago_ik_config.hpp"
 #include "firmware/kinematics/tiago_ik_detail.hpp"
-#include "firmware/math/fixed_point.hpp"
+#include "firmware/kinematics/tiago_ik_job.hpp"
 #include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
-
-/// The fixed bounds of the q1 search. The defaults reach the figures. Worst case:
-/// (1 + 2 local_steps + 2 bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
-/// (golden_steps + 2) branch evaluations, then dls_iterations DLS steps.
-struct TiagoIkConfig {
-  int scan_intervals = 128;       ///< q1's range in this many steps (power of two, <= 128)
-  int local_steps = 8;            ///< warm: q1 steps tried each side of q_prev[0]
-  double local_step_rad = 0.015;  ///< warm: their size [rad]
-  int bisection_steps = 10;       ///< moving a found q1 back toward q_prev[0]
-  int golden_steps = 18;          ///< per refined (branch, sample) pair
-  int golden_candidates = 16;     ///< how many pairs are refined when no sample is feasible
-  int dls_iterations = 30;        ///< nearest-pose refinement when nothing is feasible
-  double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]
-  /// warm: q1 moves when the score (limit margin [rad], reach) falls below this
-  double limit_band_rad = 0.005;
-  double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
-  /// Per-solve budget of branch evaluations for stages 3 and 4 (a scan sample costs 1 plus
-  /// its complete branches; stages 1-2 count too). When it runs out the search stops with
-  /// what it has (the nearest feasible answer so far, else stage 5 from the best candidate).
-  /// The default never binds (the worst case is about 2,500); see default_tiago_ik_config.
-  int max_evaluations = 4096;
-};
-
-/// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
-/// profile, docs/ik_tiago.md) the work per solve is bounded for a tick's instruction budget:
-/// 96 evaluations for the scan and refinement (about 12 coarse-to-fine samples of q1), local
-/// steps of 5 mrad without the bisection (q1 moves to the first 5 mrad step that leaves the
-/// band: 2 evaluations a tick along a limit instead of 12), 4 x 10 golden-section steps and
-/// 8 DLS iterations. float and double keep the full search.
-template <class S>
-constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
-  TiagoIkConfig c{};
-  if constexpr (math::ScalarTraits<S>::kIsFixedPoint) {
-    c.max_evaluations = 96;
-    c.bisection_steps = 0;
-    c.local_step_rad = 0.005;
-    c.golden_candidates = 4;
-    c.golden_steps = 10;
-    c.dls_iterations = 8;
-  }
-  return c;
-}
-
-/// The configuration of the microcontroller profile (robots::TiagoMcuProfile), whatever
-/// the scalar: the fixed-point bounds above, and a warm answer trusted up to
-/// warm_jump_rad = 1 rad (just under the controller's IK jump rejection) instead of
-/// 0.35. When the hand outruns the joints' speed limits the command lags, and the warm
-/// answer for the moving target is far from it: the full search then scans for a nearer
-/// branch every tick, which a microcontroller tick cannot afford; here the warm answer is
-/// taken and the speed limits move the arm toward it (docs/targets.md).
-inline constexpr TiagoIkConfig kTiagoMcuIkConfig = [] {
-  TiagoIkConfig c = default_tiago_ik_config<math::Q16_16>();
-  c.warm_jump_rad = 1.0;
-  return c;
-}();
-
-/// Tolerances for kSolved on scalar S: 1e-9 in double, about 1e-4 in float.
-template <class S>
-IkTolerance<S> default_ik_tolerance() noexcept {
-  const double e = 800.0 * math::ScalarTraits<S>::kEpsilon;
-  const double t = e > 1e-9 ? e : 1e-9;
-  return IkTolerance<S>{math::from_double<S>(t), math::from_double<S>(t)};
-}
-
-template <class S>
-class TiagoArmIk;
-
-/// One solve in progress (TiagoArmIk::start, then resume until it returns true, or conclude).
-/// Everything a search stage carries from one step to the next lives here, so that the work
-/// can be cut into slices that end at any step and continue on a later call: a solve cut
-/// into slices returns exactly the bits of the same solve done in one call. The members
-/// are the solver's; the caller only keeps the object (off the stack, if it likes) and
-/// reads result().
-template <class S>
-class TiagoIkJob {
- public:
-  /// No solve started, or its answer was read: resume has nothing to do.
-  bool idle() const noexcept { return stage_ == Stage::kIdle; }
-  /// The answer, once resume has returned true or conclude has run.
-  const IkResult<S, 7>& result() const noexcept { return result_; }
-
- private:
-  friend class TiagoArmIk<S>;
-  using Candidate = tiago_ik_detail::Candidate<S>;
-  using Joints = std::array<S, 7>;
-  using Row = std::array<S, tiago_ik_detail::kBranches>;
-
-  enum class Stage : std::uint8_t {
-    kIdle,     ///< nothing to do
-    kWarm,     ///< stage 1
-    kBestAt,   ///< the best candidate at the elbow's best q1 (target out of the elbow's reach)
-    kLocal,    ///< stage 2
-    kScan,     ///< stage 3
-    kRank,     ///< stage 4: the grid walked for local maxima of the score
-    kGolden,   ///< stage 4: golden-section refinement of the best maxima
-    kNearest,  ///< stage 5: DLS iterations
-    kDone,     ///< result_ holds the answer
-  };
-
-  /// The best few (score, q1, branch) local maxima, sorted by score, for stage 4.
-  struct Ranked {
-    static constexpr std::size_t kCapacity = 16;
-    std::array<S, kCapacity> score{};
-    std::array<std::uint8_t, kCapacity> sample{};  ///< grid index (scan_intervals <= 128)
-    std::array<std::uint8_t, kCapacity> branch{};
-    std::size_t count = 0;
-    void offer(S sc, std::uint8_t at, std::uint8_t b) noexcept {
-      std::size_t i = count;
-      if (count == kCapacity) {
-        i = kCapacity - 1;
-        if (!(sc > score[i])) {
-          return;
-        }
-      } else {
-        ++count;
-      }
-      score[i] = sc;
-      sample[i] = at;
-      branch[i] = b;
-      for (; i > 0 && score[i] > score[i - 1]; --i) {
-        const S ts = score[i];
-        score[i] = score[i - 1];
-        score[i - 1] = ts;
-        const std::uint8_t tq = sample[i];
-        sample[i] = sample[i - 1];
-        sample[i - 1] = tq;
-        const std::uint8_t tb = branch[i];
-        branch[i] = branch[i - 1];
-        branch[i - 1] = tb;
-      }
-    }
-  };
-
-  /// The 8 branches at one q1: the elbow stage, then each elbow solution's 4 branches.
-  struct Sample {
-    tiago_ik_detail::ElbowStage<S> elbow{};
-    std::array<Candidate, tiago_ik_detail::kBranches> all{};
-    S q1{};
-    int next = 0;  ///< 0: the elbow stage; 1, 2: elbow solution 0, 1; 3: done
-    int complete = 0;
-  };
-
-  /// Golden-section maximisation of one branch's score (stage 4).
-  struct Golden {
-    S a{}, b{}, x1{}, x2{};
-    Candidate c1{}, c2{}, best{};
-    int step = -1;  ///< -1: the bracket is not evaluated yet
-    std::uint8_t branch = 0;
-  };
-
-  Stage stage_ = Stage::kIdle;
-  math::Pose<S> goal_{};
-  tiago_ik_detail::WristTarget<S> target_{};
-  Joints seed_{};
-  bool tracking_ = false;
-  int spent_ = 0;  ///< branch evaluations (config max_evaluations bounds stages 3-4)
-  int k_ = 0;      ///< the stage's loop index
-  int side_ = 0;   ///< local: 0 for +q1, 1 for -q1
-  bool have_ = false;
-  S best_d_{};  ///< local: the pulled answer's distance; scan: the nearest one's
-  Candidate warm_{}, best_any_{}, found_{};
-  Sample sample_{};
-  Ranked ranked_{};
-  std::array<Row, 2> window_{};  ///< rank: scores of samples k - 2 and k - 1
-  std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
-  std::size_t refine_count_ = 0;
-  Golden golden_{};
-  Joints dls_q_{};
-  int dls_iteration_ = 0;
-  IkResult<S, 7> result_{};
-};
 
 /// Analytic IK of one TIAGo arm on scalar S (see the file comment).
 template <class S>
