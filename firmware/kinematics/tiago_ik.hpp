@@ -217,7 +217,8 @@ class TiagoArmIk {
     return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
   }
 
-  /// The work units (see kHalfSampleUnits) of the job's next step.
+  /// The work units (see kElbowUnits) of the job's next step: estimates, a half sample's 2
+  /// units an average (it completes 0 to 4 branches, sharing their elbow and shoulder).
   int step_units(const Job& j) const noexcept {
     switch (j.stage_) {
       case Stage::kLocal:
