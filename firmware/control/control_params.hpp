@@ -60,7 +60,8 @@ struct ControlParams {
   double joint_limit_flag_margin_rad = 1e-3;  ///< within this of a soft limit: limit flag
   /// Each arm solves its IK on one tick in this many (2: the arms take turns) and its
   /// command moves every tick, interpolated toward the latest answer: a microcontroller's
-  /// tick then holds one arm's solve (docs/targets.md). 1: both arms every tick.
+  /// tick then holds one arm's solve (docs/targets.md). 1: both arms every tick. A power of
+  /// two keeps the turns regular across the 32-bit tick counter's wrap (99 days at 500 Hz).
   int arm_ik_period_ticks = 1;
   /// Work units (about one IK branch evaluation each) an arm's solve may spend on its IK
   /// tick. A search that needs more ends with the answer it has when it has one that
