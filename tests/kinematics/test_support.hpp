@@ -26,13 +26,15 @@ inline int scaled(int n) {
   return m < 1 ? 1 : m;
 }
 
-/// Uniform joints inside the chain's soft limits (in double).
-template <std::size_t N>
-std::array<double, N> random_joints(const ChainKinematics<double, N>& c, std::mt19937_64& rng) {
-  std::array<double, N> q{};
+/// Uniform joints inside the chain's soft limits, drawn in double and converted to S (the
+/// same draws for every scalar).
+template <class S, std::size_t N>
+std::array<S, N> random_joints(const ChainKinematics<S, N>& c, std::mt19937_64& rng) {
+  std::array<S, N> q{};
   for (std::size_t i = 0; i < N; ++i) {
-    std::uniform_real_distribution<double> u(c.lower(i), c.upper(i));
-    q[i] = u(rng);
+    std::uniform_real_distribution<double> u(math::to_double(c.lower(i)),
+                                             math::to_double(c.upper(i)));
+    q[i] = math::from_double<S>(u(rng));
   }
   return q;
 }

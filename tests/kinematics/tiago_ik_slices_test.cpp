@@ -14,23 +14,13 @@
 #include "firmware/kinematics/tiago_ik.hpp"
 #include "firmware/math/fixed_point.hpp"
 #include "firmware/robots/tiago.hpp"
+#include "tests/kinematics/test_support.hpp"
 
 namespace teleop::kinematics {
 namespace {
 
 using robots::kRight;
 using robots::kTiagoSpec;
-
-template <class S>
-std::array<S, 7> random_in_limits(const ChainKinematics<S, 7>& chain, std::mt19937_64& rng) {
-  std::array<S, 7> q{};
-  for (std::size_t i = 0; i < 7; ++i) {
-    std::uniform_real_distribution<double> u(math::to_double(chain.lower(i)),
-                                             math::to_double(chain.upper(i)));
-    q[i] = math::from_double<S>(u(rng));
-  }
-  return q;
-}
 
 /// One solve problem: a target and the joints it is solved from.
 template <class S>
@@ -48,7 +38,7 @@ std::vector<Problem<S>> problems(const TiagoArmIk<S>& ik, int n) {
   std::vector<Problem<S>> out;
   const auto& chain = ik.chain();
   for (int i = 0; i < n; ++i) {
-    const auto q = random_in_limits(chain, rng);
+    const auto q = testing::random_joints(chain, rng);
     const math::Pose<S> target = chain.fk(q);
     out.push_back({target, q});               // warm
     out.push_back({target, ik.mid_range()});  // cold

@@ -15,6 +15,7 @@
 #include <random>
 
 #include "firmware/robots/tiago.hpp"
+#include "tests/kinematics/test_support.hpp"
 
 namespace teleop::kinematics {
 namespace {
@@ -31,17 +32,6 @@ int scaled(int n) {
   const double f = s != nullptr ? std::atof(s) : 1.0;
   const int m = static_cast<int>(n * (f > 0.0 ? f : 1.0));
   return m < 1 ? 1 : m;
-}
-
-template <class S>
-std::array<S, 7> random_in_limits(const ChainKinematics<S, 7>& chain, std::mt19937_64& rng) {
-  std::array<S, 7> q{};
-  for (std::size_t i = 0; i < 7; ++i) {
-    std::uniform_real_distribution<double> u(math::to_double(chain.lower(i)),
-                                             math::to_double(chain.upper(i)));
-    q[i] = math::from_double<S>(u(rng));
-  }
-  return q;
 }
 
 math::Pose<double> origin(double x, double y, double z, double r, double p, double yaw) {
@@ -70,7 +60,7 @@ TEST(TiagoProfile, Arms_AreMirrorImagesAtEqualJoints) {
   const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, 1).asDiagonal();
   std::mt19937_64 rng(7);
   for (int n = 0; n < 200; ++n) {
-    const auto q = random_in_limits(right, rng);
+    const auto q = testing::random_joints(right, rng);
     const auto l = left.fk(q);
     const auto r = right.fk(q);
     EXPECT_LT((l.translation - m * r.translation).norm(), 1e-12);
@@ -134,7 +124,7 @@ void round_trip(std::size_t side, int count, double pos_tol, double rot_tol, dou
   double worst_p = 0.0;
   double worst_r = 0.0;
   for (int n = 0; n < count; ++n) {
-    const auto q = random_in_limits(ik.chain(), rng);
+    const auto q = testing::random_joints(ik.chain(), rng);
     const math::Pose<S> target = ik.chain().fk(q);
     const IkResult<S, 7> r = ik.solve(target, ik.mid_range());
     ASSERT_TRUE(ik.chain().within_limits(r.q)) << "sample " << n;
@@ -195,7 +185,7 @@ TEST(TiagoIk, EvaluationBudget_BoundsTheSearch_AndKeepsStatusesAndLimits) {
   int solved_full = 0;
   const int n = scaled(2000);
   for (int i = 0; i < n; ++i) {
-    const auto q = random_in_limits(full.chain(), rng);
+    const auto q = testing::random_joints(full.chain(), rng);
     const auto target = full.chain().fk(q);
     const auto rb = budgeted.solve(target, budgeted.mid_range());
     const auto rf = full.solve(target, full.mid_range());
@@ -219,7 +209,7 @@ TEST(TiagoIk, WarmSolve_ReturnsThePreviousJoints_WhenTargetIsTheirPose) {
   int same = 0;
   const int count = 1000;
   for (int n = 0; n < count; ++n) {
-    const auto q = random_in_limits(ik.chain(), rng);
+    const auto q = testing::random_joints(ik.chain(), rng);
     const auto target = ik.chain().fk(q);
     const auto a = ik.solve(target, q);
     ASSERT_EQ(a.status, IkStatus::kSolved);
