@@ -5,11 +5,11 @@
 
 #include <concepts>
 
-#include "hal/command.hpp"
-#include "hal/operator_input.hpp"
-#include "hal/robot_state.hpp"
-#include "hal/status.hpp"
-#include "hal/tick_record.hpp"
+#include "firmware/io/command.hpp"
+#include "firmware/io/operator_input.hpp"
+#include "firmware/io/robot_state.hpp"
+#include "firmware/io/status.hpp"
+#include "firmware/io/tick_record.hpp"
 
 namespace teleop::hal {
 
@@ -20,8 +20,9 @@ namespace teleop::hal {
 ///  - write_command(c), publish_status(s), log_record(r): the tick's three outputs.
 /// None may block for longer than the tick budget; none may allocate on a target.
 template <class H, class S>
-concept Hal = requires(H& h, OperatorInput<S>& in, RobotState<S>& st, const Command<S>& c,
-                       const Status<S>& s, const TickRecord<S>& r) {
+concept Hal = requires(H& h, io::OperatorInput<S>& in, io::RobotState<S>& st,
+                       const io::Command<S>& c, const io::Status<S>& s,
+                       const io::TickRecord<S>& r) {
   { h.read_input(in) } -> std::same_as<void>;
   { h.read_state(st) } -> std::same_as<void>;
   { h.write_command(c) } -> std::same_as<void>;

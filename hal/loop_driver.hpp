@@ -17,8 +17,8 @@ requires Hal<H, typename Core::Scalar> std::uint32_t run_ticks(Core& core, H& ha
                                                                std::uint32_t ticks)
 noexcept {
   using S = typename Core::Scalar;
-  OperatorInput<S> in{};
-  RobotState<S> state{};
+  io::OperatorInput<S> in{};
+  io::RobotState<S> state{};
   for (std::uint32_t t = 0; t < ticks; ++t) {
     hal.read_input(in);
     hal.read_state(state);

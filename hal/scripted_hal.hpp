@@ -13,25 +13,26 @@ namespace teleop::hal {
 /// A sink that drops everything (the default).
 struct NullSink {
   template <class S>
-  void operator()(const Command<S>&, const Status<S>&, const TickRecord<S>&) const noexcept {}
+  void operator()(const io::Command<S>&, const io::Status<S>&,
+                  const io::TickRecord<S>&) const noexcept {}
 };
 
-/// Script: callable as `void(std::uint32_t tick, OperatorInput<S>& in)`, filling the
+/// Script: callable as `void(std::uint32_t tick, io::OperatorInput<S>& in)`, filling the
 /// operator's sample for that tick. Sink: callable with (command, status, record) after
 /// each tick (log_record is the last call of a tick).
 template <class S, class Script, class Sink = NullSink>
 class ScriptedHal {
  public:
-  ScriptedHal(Script script, const RobotState<S>& initial, double period_s,
+  ScriptedHal(Script script, const io::RobotState<S>& initial, double period_s,
               Sink sink = Sink{}) noexcept
       : script_(script), sink_(sink), state_(initial), period_(math::from_double<S>(period_s)) {}
 
-  void read_input(OperatorInput<S>& in) noexcept {
+  void read_input(io::OperatorInput<S>& in) noexcept {
     script_(tick_, in);
     input_ = in;
   }
-  void read_state(RobotState<S>& st) noexcept { st = state_; }
-  void write_command(const Command<S>& c) noexcept {
+  void read_state(io::RobotState<S>& st) noexcept { st = state_; }
+  void write_command(const io::Command<S>& c) noexcept {
     command_ = c;
     // The trivial plant: positions follow at once; the base integrates in the odom frame.
     state_.arm_q_rad = c.arm_q_rad;
@@ -40,7 +41,7 @@ class ScriptedHal {
     for (std::size_t i = 0; i < 2; ++i) {
       state_.gripper_opening_m[i] = c.gripper_closed[i] ? S(0) : gripper_open_m_;
     }
-    BaseState<S>& b = state_.base;
+    io::BaseState<S>& b = state_.base;
     const S cy = math::cos(b.yaw_rad);
     const S sy = math::sin(b.yaw_rad);
     b.x_m += (cy * c.base.vx_mps - sy * c.base.vy_mps) * period_;
@@ -50,33 +51,33 @@ class ScriptedHal {
     b.vy_mps = c.base.vy_mps;
     b.wz_radps = c.base.wz_radps;
   }
-  void publish_status(const Status<S>& s) noexcept { status_ = s; }
-  void log_record(const TickRecord<S>& r) noexcept {
+  void publish_status(const io::Status<S>& s) noexcept { status_ = s; }
+  void log_record(const io::TickRecord<S>& r) noexcept {
     record_ = r;
     sink_(command_, status_, record_);
     ++tick_;
   }
 
   /// The robot's state as the plant has it now [SI].
-  RobotState<S>& state() noexcept { return state_; }
-  const Command<S>& last_command() const noexcept { return command_; }
-  const Status<S>& last_status() const noexcept { return status_; }
-  const TickRecord<S>& last_record() const noexcept { return record_; }
-  const OperatorInput<S>& last_input() const noexcept { return input_; }
+  io::RobotState<S>& state() noexcept { return state_; }
+  const io::Command<S>& last_command() const noexcept { return command_; }
+  const io::Status<S>& last_status() const noexcept { return status_; }
+  const io::TickRecord<S>& last_record() const noexcept { return record_; }
+  const io::OperatorInput<S>& last_input() const noexcept { return input_; }
   std::uint32_t tick() const noexcept { return tick_; }
   Sink& sink() noexcept { return sink_; }
 
  private:
   Script script_;
   Sink sink_;
-  RobotState<S> state_;
+  io::RobotState<S> state_;
   S period_;
   S gripper_open_m_ = math::from_double<S>(0.09);
   std::uint32_t tick_ = 0;
-  OperatorInput<S> input_{};
-  Command<S> command_{};
-  Status<S> status_{};
-  TickRecord<S> record_{};
+  io::OperatorInput<S> input_{};
+  io::Command<S> command_{};
+  io::Status<S> status_{};
+  io::TickRecord<S> record_{};
 };
 
 }  // namespace teleop::hal

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "hal/command.hpp"
+#include "firmware/io/command.hpp"
 
 namespace teleop::hal {
 
@@ -43,7 +43,7 @@ class TraceHash {
 
   /// Every field of one tick's command, in declaration order.
   template <class S>
-  constexpr void add(const Command<S>& c) noexcept {
+  constexpr void add(const io::Command<S>& c) noexcept {
     for (const S v : c.head_pan_tilt_rad) {
       add(v);
     }
@@ -76,7 +76,7 @@ struct TraceHashSink {
   TraceHash hash;
 
   template <class S, class Status, class Record>
-  void operator()(const Command<S>& c, const Status& /*status*/,
+  void operator()(const io::Command<S>& c, const Status& /*status*/,
                   const Record& /*record*/) noexcept {
     hash.add(c);
   }

@@ -8,26 +8,26 @@
 #include <string>
 #include <vector>
 
+#include "firmware/io/command.hpp"
+#include "firmware/io/operator_input.hpp"
+#include "firmware/io/robot_state.hpp"
+#include "firmware/io/status.hpp"
+#include "firmware/io/tick_record.hpp"
 #include "firmware/robots/robot_spec.hpp"
-#include "hal/command.hpp"
-#include "hal/operator_input.hpp"
-#include "hal/robot_state.hpp"
-#include "hal/status.hpp"
-#include "hal/tick_record.hpp"
 
 namespace teleop::host_sim {
 
 struct ControlOutput {
-  hal::Command<double> command;
-  hal::Status<double> status;
-  hal::TickRecord<double> record;
+  io::Command<double> command;
+  io::Status<double> status;
+  io::TickRecord<double> record;
 };
 
 class Controller {
  public:
   virtual ~Controller() = default;
-  virtual ControlOutput step(const hal::OperatorInput<double>& in,
-                             const hal::RobotState<double>& state) = 0;
+  virtual ControlOutput step(const io::OperatorInput<double>& in,
+                             const io::RobotState<double>& state) = 0;
   /// The core's fixed tick period [s].
   virtual double period_s() const = 0;
   /// The robot this core was built for.

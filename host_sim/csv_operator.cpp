@@ -100,13 +100,13 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
     if (row.t_s < 0.0 || (!load.rows.empty() && row.t_s < load.rows.back().t_s)) {
       return fail("t must be >= 0 and non-decreasing");
     }
-    hal::OperatorInput<double>& s = row.input;
+    io::OperatorInput<double>& s = row.input;
     s.head.pose.orientation_wxyz = {v["head_qw"], v["head_qx"], v["head_qy"], v["head_qz"]};
     s.head.pose.position_m = {v["head_px"], v["head_py"], v["head_pz"]};
     s.head.tracked = true;
     for (std::size_t side = 0; side < 2; ++side) {
       const std::string p = side == 0 ? "left_" : "right_";
-      hal::ControllerInput<double>& h = s.hands[side];
+      io::ControllerInput<double>& h = s.hands[side];
       h.pose.pose.position_m = {v[p + "px"], v[p + "py"], v[p + "pz"]};
       h.pose.pose.orientation_wxyz = {v[p + "qw"], v[p + "qx"], v[p + "qy"], v[p + "qz"]};
       h.pose.tracked = true;
@@ -158,7 +158,7 @@ CsvLoad load_operator_csv(const std::string& path) {
 CsvOperator::CsvOperator(std::vector<CsvRow> rows, double rig_rate_hz)
     : rows_(std::move(rows)), rig_rate_hz_(rig_rate_hz) {}
 
-void CsvOperator::sample(const Observation& obs, hal::OperatorInput<double>& in) {
+void CsvOperator::sample(const Observation& obs, io::OperatorInput<double>& in) {
   // Rows that have started by now; the last of them is the held state.
   bool changed = false;
   while (next_ < rows_.size() && rows_[next_].t_s <= obs.t_s + 1e-9) {

@@ -13,7 +13,7 @@ namespace teleop::host_sim {
 /// One row: the time it starts [s] and the sample it holds (sequence unused).
 struct CsvRow {
   double t_s = 0.0;
-  hal::OperatorInput<double> input{};
+  io::OperatorInput<double> input{};
 };
 
 struct CsvLoad {
@@ -36,7 +36,7 @@ CsvLoad load_operator_csv(const std::string& path);
 class CsvOperator final : public Operator {
  public:
   explicit CsvOperator(std::vector<CsvRow> rows, double rig_rate_hz = 90.0);
-  void sample(const Observation& obs, hal::OperatorInput<double>& in) override;
+  void sample(const Observation& obs, io::OperatorInput<double>& in) override;
   bool finished() const override { return done_; }
 
  private:

@@ -26,8 +26,8 @@ class NearestHit final : public b2RayCastCallback {
 };
 }  // namespace
 
-void cast_scan(const PhysicsWorld& world, const LidarConfig& cfg, hal::RangeScan<double>& out) {
-  const int rays = std::clamp(cfg.rays, 1, static_cast<int>(hal::kMaxScanRays));
+void cast_scan(const PhysicsWorld& world, const LidarConfig& cfg, io::RangeScan<double>& out) {
+  const int rays = std::clamp(cfg.rays, 1, static_cast<int>(io::kMaxScanRays));
   const PlanarState base = world.base();
   const double ox = base.x_m + cfg.mount_offset_m * std::cos(base.yaw_rad);
   const double oy = base.y_m + cfg.mount_offset_m * std::sin(base.yaw_rad);

@@ -66,7 +66,7 @@ int ObjectWorld::held_object(std::size_t side) const {
   return -1;
 }
 
-void ObjectWorld::update(RobotPlant& plant, const hal::Command<double>& cmd, double dt_s) {
+void ObjectWorld::update(RobotPlant& plant, const io::Command<double>& cmd, double dt_s) {
   for (std::size_t side = 0; side < 2; ++side) {
     const bool closed = cmd.gripper_closed[side];
     if (closed && !was_closed_[side]) {

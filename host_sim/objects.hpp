@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "hal/command.hpp"
+#include "firmware/io/command.hpp"
 #include "host_sim/robot_plant.hpp"
 #include "host_sim/scene_layout.hpp"
 #include "host_sim/task_errors.hpp"
@@ -64,7 +64,7 @@ class ObjectWorld {
 
   /// Applies the rules after the plant moved this tick. `cmd` gives the gripper commands
   /// (their edges grasp and release); dt [s] for the pour rate.
-  void update(RobotPlant& plant, const hal::Command<double>& cmd, double dt_s);
+  void update(RobotPlant& plant, const io::Command<double>& cmd, double dt_s);
 
   const std::vector<ObjectState>& objects() const noexcept { return objects_; }
   const ObjectState* find(const std::string& name) const;

@@ -52,7 +52,7 @@ struct OperatorContext {
   int timeouts = 0;
 
   const RobotPlant& plant() const { return *obs.plant; }
-  const hal::Status<double>& status() const { return *obs.status; }
+  const io::Status<double>& status() const { return *obs.status; }
 };
 
 /// Turns the person's head a tick's worth toward looking at `target_world` (closed loop on

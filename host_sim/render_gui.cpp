@@ -32,7 +32,7 @@ void rounded(cairo_t* cr, double x, double y, double w, double h, double r) {
 }
 
 /// One arm's panel: ACTIVE / PAUSED, gripper, extension and its warning.
-void arm_panel(cairo_t* cr, double x, double y, const char* name, const hal::ArmStatus<double>& a) {
+void arm_panel(cairo_t* cr, double x, double y, const char* name, const io::ArmStatus<double>& a) {
   rounded(cr, x, y, 220, 92, 10);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
   cairo_fill(cr);
@@ -61,7 +61,7 @@ void arm_panel(cairo_t* cr, double x, double y, const char* name, const hal::Arm
 }
 
 /// The torso height gauge: a vertical bar filled to the lift's fraction of its range.
-void torso_gauge(cairo_t* cr, double x, double y, const hal::Status<double>& s) {
+void torso_gauge(cairo_t* cr, double x, double y, const io::Status<double>& s) {
   const double h = 220;
   rounded(cr, x - 10, y - 30, 80, h + 70, 10);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
@@ -83,7 +83,7 @@ void torso_gauge(cairo_t* cr, double x, double y, const hal::Status<double>& s) 
 
 /// The obstacle mini-map: the base in the middle, returns as dots, the red zone as a ring.
 void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footprint_m,
-             const hal::MiniMap<double>& m) {
+             const io::MiniMap<double>& m) {
   const double range_m = 1.5;  // what the map shows around the base [m]
   const double k = radius_px / range_m;
   cairo_arc(cr, cx, cy, radius_px + 8, 0, 2 * M_PI);
@@ -91,7 +91,7 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
   cairo_fill(cr);
   // Red zone: within 0.1 m of the footprint.
   cairo_arc(cr, cx, cy, (footprint_m + 0.1) * k, 0, 2 * M_PI);
-  cairo_set_source_rgba(cr, 0.9, 0.1, 0.1, m.proximity == hal::Proximity::kRed ? 0.55 : 0.18);
+  cairo_set_source_rgba(cr, 0.9, 0.1, 0.1, m.proximity == io::Proximity::kRed ? 0.55 : 0.18);
   cairo_fill(cr);
   cairo_arc(cr, cx, cy, footprint_m * k, 0, 2 * M_PI);
   cairo_set_source_rgb(cr, 0.7, 0.7, 0.75);
@@ -103,16 +103,16 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
   cairo_set_line_width(cr, 2);
   cairo_stroke(cr);
   switch (m.proximity) {
-    case hal::Proximity::kRed:
+    case io::Proximity::kRed:
       cairo_set_source_rgb(cr, 1.0, 0.2, 0.2);
       break;
-    case hal::Proximity::kCaution:
+    case io::Proximity::kCaution:
       cairo_set_source_rgb(cr, 1.0, 0.75, 0.2);
       break;
-    case hal::Proximity::kClear:
+    case io::Proximity::kClear:
       cairo_set_source_rgb(cr, 0.3, 0.9, 0.4);
       break;
-    case hal::Proximity::kNoScan:
+    case io::Proximity::kNoScan:
       cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
       break;
   }
@@ -131,37 +131,37 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
   text(cr, cx - 45, cy + radius_px + 28, v, 13);
 }
 
-std::vector<std::string> warnings(const hal::Status<double>& s) {
+std::vector<std::string> warnings(const io::Status<double>& s) {
   std::vector<std::string> w;
   const std::uint32_t l = s.limits_hit;
-  if ((s.input_flags & hal::kInputLost) != 0U) {
+  if ((s.input_flags & io::kInputLost) != 0U) {
     w.emplace_back("INPUT LOST - base stopped");
   }
-  if ((s.input_flags & (hal::kInputTrackingLostLeft | hal::kInputTrackingLostRight)) != 0U) {
+  if ((s.input_flags & (io::kInputTrackingLostLeft | io::kInputTrackingLostRight)) != 0U) {
     w.emplace_back("CONTROLLER TRACKING LOST");
   }
   if (s.damping_active) {
     w.emplace_back("BASE SLOWED (x0.5)");
   }
-  if ((l & hal::kLimitHeadPan) != 0U) {
+  if ((l & io::kLimitHeadPan) != 0U) {
     w.emplace_back("HEAD PAN LIMIT");
   }
-  if ((l & hal::kLimitHeadTilt) != 0U) {
+  if ((l & io::kLimitHeadTilt) != 0U) {
     w.emplace_back("HEAD TILT LIMIT");
   }
-  if ((l & (hal::kLimitLeftArmReach | hal::kLimitRightArmReach)) != 0U) {
+  if ((l & (io::kLimitLeftArmReach | io::kLimitRightArmReach)) != 0U) {
     w.emplace_back("ARM CANNOT REACH");
   }
-  if ((l & (hal::kLimitLeftArmJoint | hal::kLimitRightArmJoint)) != 0U) {
+  if ((l & (io::kLimitLeftArmJoint | io::kLimitRightArmJoint)) != 0U) {
     w.emplace_back("ARM JOINT LIMIT");
   }
-  if ((l & hal::kLimitTorso) != 0U) {
+  if ((l & io::kLimitTorso) != 0U) {
     w.emplace_back("TORSO AT LIMIT");
   }
-  if (s.minimap.proximity == hal::Proximity::kRed) {
+  if (s.minimap.proximity == io::Proximity::kRed) {
     w.emplace_back("OBSTACLE < 0.1 m");
   }
-  if (s.minimap.proximity == hal::Proximity::kNoScan) {
+  if (s.minimap.proximity == io::Proximity::kNoScan) {
     w.emplace_back("NO LIDAR SCAN");
   }
   return w;
@@ -169,7 +169,7 @@ std::vector<std::string> warnings(const hal::Status<double>& s) {
 }  // namespace
 
 bool render_gui(const Simulation& sim, const std::string& path) {
-  const hal::Status<double>& s = sim.status();
+  const io::Status<double>& s = sim.status();
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kW, kH);
   cairo_t* cr = cairo_create(surface);
   // Stand-in for the head camera's video: a dim room gradient.

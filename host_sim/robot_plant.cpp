@@ -44,7 +44,7 @@ RobotPlant::RobotPlant(const robots::RobotSpec& spec, const SceneLayout& layout,
   lidar_.update(world_, 0.0);
 }
 
-void RobotPlant::step(const hal::Command<double>& cmd, double dt_s, double t_s) {
+void RobotPlant::step(const io::Command<double>& cmd, double dt_s, double t_s) {
   for (std::size_t s = 0; s < 2; ++s) {
     for (std::size_t j = 0; j < 7; ++j) {
       const kinematics::JointSpec& js = spec_.arms[s].joints[j];
@@ -79,8 +79,8 @@ void RobotPlant::step(const hal::Command<double>& cmd, double dt_s, double t_s) 
   }
 }
 
-hal::RobotState<double> RobotPlant::state() const {
-  hal::RobotState<double> st;
+io::RobotState<double> RobotPlant::state() const {
+  io::RobotState<double> st;
   st.arm_q_rad = q_;
   st.gripper_opening_m = opening_m_;
   st.head_pan_tilt_rad = head_;

@@ -5,10 +5,10 @@
 
 #include <array>
 
+#include "firmware/io/command.hpp"
+#include "firmware/io/robot_state.hpp"
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/robots/robot_spec.hpp"
-#include "hal/command.hpp"
-#include "hal/robot_state.hpp"
 #include "host_sim/lidar.hpp"
 #include "host_sim/physics_world.hpp"
 
@@ -23,10 +23,10 @@ class RobotPlant {
 
   /// Moves every joint toward `cmd` for dt [s] under its velocity limit, drives the base,
   /// and refreshes the LiDAR when a scan is due at the new time t_s [s].
-  void step(const hal::Command<double>& cmd, double dt_s, double t_s);
+  void step(const io::Command<double>& cmd, double dt_s, double t_s);
 
   /// What the robot's sensors report (joints, torso, head, odometry, latest scan).
-  hal::RobotState<double> state() const;
+  io::RobotState<double> state() const;
 
   /// Grasping point of arm `side` (robots::kLeft / kRight) in the world frame (computed
   /// once per step: the objects and the operator ask for it many times a tick).

@@ -44,7 +44,7 @@ std::string ScriptedOperator::current() const {
   return "";
 }
 
-void ScriptedOperator::sample(const Observation& obs, hal::OperatorInput<double>& in) {
+void ScriptedOperator::sample(const Observation& obs, io::OperatorInput<double>& in) {
   OperatorContext& ctx = *ctx_;
   const double prev_t = ctx.obs.t_s;
   ctx.obs = obs;
@@ -112,14 +112,14 @@ void ScriptedOperator::sample(const Observation& obs, hal::OperatorInput<double>
   }
   last_frame_ = frame;
   ++in.sequence;
-  in.device = hal::InputDevice::kViveWand;
+  in.device = io::InputDevice::kViveWand;
   const Mat3& c = stage_to_robot();
   const Mat3 head_robot = math::rot_z(ctx.head_yaw_rad) * math::rot_y(ctx.head_pitch_rad);
   in.head.pose = math::to_msg(Pose3{c.transpose() * head_robot * c, ctx.head_position_stage});
   in.head.tracked = true;
   for (std::size_t s = 0; s < 2; ++s) {
     const HandRig& h = ctx.hands[s];
-    hal::ControllerInput<double>& ci = in.hands[s];
+    io::ControllerInput<double>& ci = in.hands[s];
     ci.pose.pose = math::to_msg(Pose3{h.rotation_stage, h.position_stage});
     ci.pose.tracked = true;
     ci.grip = h.grip ? 1.0 : 0.0;

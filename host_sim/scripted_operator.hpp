@@ -76,7 +76,7 @@ class ScriptedOperator final : public Operator {
  public:
   ScriptedOperator(Plan plan, Strategy strategy, std::uint32_t seed, OperatorStyle style = {});
   ~ScriptedOperator() override;
-  void sample(const Observation& obs, hal::OperatorInput<double>& in) override;
+  void sample(const Observation& obs, io::OperatorInput<double>& in) override;
   bool finished() const override;
   /// Actions that timed out (the script could not do what it meant to).
   int timeouts() const;

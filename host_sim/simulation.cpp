@@ -13,21 +13,21 @@ namespace teleop::host_sim {
 struct SimHal {
   Simulation& sim;
 
-  void read_input(hal::OperatorInput<double>& in) {
+  void read_input(io::OperatorInput<double>& in) {
     const Observation obs{sim.t_s_, sim.plant_.get(), sim.objects_.get(), &sim.status_};
     sim.op_->sample(obs, sim.input_);
     in = sim.input_;
   }
-  void read_state(hal::RobotState<double>& st) { st = sim.plant_->state(); }
-  void write_command(const hal::Command<double>& c) {
+  void read_state(io::RobotState<double>& st) { st = sim.plant_->state(); }
+  void write_command(const io::Command<double>& c) {
     // The robot moves for one period; the objects follow the grippers and the base.
     const double t_next = static_cast<double>(sim.ticks_ + 1) * sim.dt_s_;
     sim.plant_->step(c, sim.dt_s_, t_next);
     sim.objects_->update(*sim.plant_, c, sim.dt_s_);
     sim.last_command_ = c;
   }
-  void publish_status(const hal::Status<double>& s) { sim.status_ = s; }
-  void log_record(const hal::TickRecord<double>& r) {
+  void publish_status(const io::Status<double>& s) { sim.status_ = s; }
+  void log_record(const io::TickRecord<double>& r) {
     sim.measures_.add(r);
     if (sim.log_ != nullptr) {
       sim.log_->write(static_cast<double>(sim.ticks_) * sim.dt_s_, r, sim.plant_->state(),
@@ -42,7 +42,7 @@ namespace {
 struct ControllerRef {
   using Scalar = double;
   Controller& c;
-  ControlOutput step(const hal::OperatorInput<double>& in, const hal::RobotState<double>& st) {
+  ControlOutput step(const io::OperatorInput<double>& in, const io::RobotState<double>& st) {
     return c.step(in, st);
   }
 };

@@ -46,7 +46,7 @@ class Simulation {
   measures::Measures measures() const { return measures_.result(); }
   const RobotPlant& plant() const { return *plant_; }
   const ObjectWorld& objects() const { return *objects_; }
-  const hal::Status<double>& status() const noexcept { return status_; }
+  const io::Status<double>& status() const noexcept { return status_; }
   const Scene& scene() const noexcept { return scene_; }
   const Operator& op() const noexcept { return *op_; }
   /// Base positions every 0.1 s, for the top-down picture [m].
@@ -64,9 +64,9 @@ class Simulation {
   std::unique_ptr<RobotPlant> plant_;
   std::unique_ptr<ObjectWorld> objects_;
   measures::MeasuresAccumulator<double> measures_;
-  hal::OperatorInput<double> input_{};
-  hal::Status<double> status_{};
-  hal::Command<double> last_command_{};
+  io::OperatorInput<double> input_{};
+  io::Status<double> status_{};
+  io::Command<double> last_command_{};
   TickLog* log_ = nullptr;
   std::uint64_t ticks_ = 0;
   double t_s_ = 0.0;

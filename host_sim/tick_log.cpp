@@ -52,8 +52,8 @@ TickLog::~TickLog() {
   }
 }
 
-void TickLog::write(double t_s, const hal::TickRecord<double>& rec,
-                    const hal::RobotState<double>& st, int errors) {
+void TickLog::write(double t_s, const io::TickRecord<double>& rec, const io::RobotState<double>& st,
+                    int errors) {
   if (file_ == nullptr) {
     return;
   }
@@ -82,7 +82,7 @@ void TickLog::write(double t_s, const hal::TickRecord<double>& rec,
   put(row_, rec.extension_m[1]);
   put_int(row_, rec.damping_active ? 1 : 0);
   put(row_, rec.min_obstacle_m);
-  put_int(row_, (rec.input_flags & hal::kInputLost) != 0 ? 1 : 0);
+  put_int(row_, (rec.input_flags & io::kInputLost) != 0 ? 1 : 0);
   put_int(row_, rec.active);
   put_int(row_, rec.limits_hit);
   put_int(row_, errors);

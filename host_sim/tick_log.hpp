@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "hal/robot_state.hpp"
-#include "hal/status.hpp"
-#include "hal/tick_record.hpp"
+#include "firmware/io/robot_state.hpp"
+#include "firmware/io/status.hpp"
+#include "firmware/io/tick_record.hpp"
 
 namespace teleop::host_sim {
 
@@ -22,7 +22,7 @@ class TickLog {
 
   bool ok() const noexcept { return file_ != nullptr; }
   /// One row: the tick's record (commands, flags) and the robot's state after the tick.
-  void write(double t_s, const hal::TickRecord<double>& rec, const hal::RobotState<double>& st,
+  void write(double t_s, const io::TickRecord<double>& rec, const io::RobotState<double>& st,
              int errors);
 
   /// The header line (without the newline), for tests and docs.

@@ -9,9 +9,9 @@
 #include <cstdint>
 
 #include "firmware/control/pad_mapping.hpp"
+#include "firmware/io/command.hpp"
+#include "firmware/io/status.hpp"
 #include "firmware/robots/robot_spec.hpp"
-#include "hal/command.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::control {
 
@@ -29,7 +29,7 @@ struct BaseIn {
 
 template <class S>
 struct BaseOut {
-  hal::BaseTwist<S> twist;
+  io::BaseTwist<S> twist;
   std::uint32_t limits = 0;
 };
 
@@ -81,7 +81,7 @@ class BaseController {
     return out;
   }
 
-  const hal::BaseTwist<S>& command() const noexcept { return cmd_; }
+  const io::BaseTwist<S>& command() const noexcept { return cmd_; }
 
  private:
   /// Speed clamp to +-vmax, then: a reduction toward zero passes at once; an increase (or a
@@ -89,7 +89,7 @@ class BaseController {
   static S limit(S prev, S want, S vmax, S dmax, std::uint32_t& flags) noexcept {
     S w = math::clamp(want, -vmax, vmax);
     if (w != want) {
-      flags |= hal::kLimitBaseSpeed;
+      flags |= io::kLimitBaseSpeed;
     }
     const bool same_side = !(prev < S(0) && S(0) < w) && !(w < S(0) && S(0) < prev);
     if (same_side && !(math::abs(prev) < math::abs(w))) {
@@ -98,7 +98,7 @@ class BaseController {
     const S from = same_side ? prev : S(0);
     const S next = from + math::clamp(w - from, -dmax, dmax);
     if (next != w) {
-      flags |= hal::kLimitBaseSpeed;
+      flags |= io::kLimitBaseSpeed;
     }
     return next;
   }
@@ -108,7 +108,7 @@ class BaseController {
   S v_op_, w_op_, alpha_;
   S vx_max_, vy_max_, wz_max_;
   S dv_, dw_;  ///< per-tick speed increase limits [m/s], [rad/s]
-  hal::BaseTwist<S> cmd_{};
+  io::BaseTwist<S> cmd_{};
 };
 
 }  // namespace teleop::control

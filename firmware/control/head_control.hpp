@@ -7,9 +7,9 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/io/status.hpp"
 #include "firmware/math/rotation_filter.hpp"
 #include "firmware/robots/robot_spec.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::control {
 
@@ -22,7 +22,7 @@ struct HeadIn {
 template <class S>
 struct HeadOut {
   std::array<S, 2> pan_tilt_rad{};  ///< [rad]; positive tilt looks down
-  std::uint32_t limits = 0;         ///< hal::LimitFlag bits
+  std::uint32_t limits = 0;         ///< io::LimitFlag bits
   S pan_unclamped_rad = S(0);       ///< pan before clamping (for the pan-limit assist) [rad]
 };
 
@@ -64,17 +64,17 @@ class HeadController {
     const S pan_c = math::clamp(pan, pan_lo_, pan_hi_);
     const S tilt_c = math::clamp(tilt, tilt_lo_, tilt_hi_);
     if (pan_c != pan) {
-      out.limits |= hal::kLimitHeadPan;
+      out.limits |= io::kLimitHeadPan;
     }
     if (tilt_c != tilt) {
-      out.limits |= hal::kLimitHeadTilt;
+      out.limits |= io::kLimitHeadTilt;
     }
     const std::array<S, 2> want{pan_c, tilt_c};
     for (std::size_t i = 0; i < 2; ++i) {
       const S d = want[i] - cmd_[i];
       const S dc = math::clamp(d, -max_step_, max_step_);
       if (dc != d) {
-        out.limits |= hal::kLimitJointVelocity;
+        out.limits |= io::kLimitJointVelocity;
       }
       cmd_[i] += dc;
     }

@@ -8,8 +8,8 @@
 #include <array>
 
 #include "firmware/control/control_params.hpp"
+#include "firmware/io/operator_input.hpp"
 #include "firmware/math/pose.hpp"
-#include "hal/operator_input.hpp"
 
 namespace teleop::control {
 
@@ -100,7 +100,7 @@ class InputMapper {
         quat_tol_(math::from_double<S>(p.quaternion_tolerance)),
         vive_needs_click_(p.vive_base_pad_needs_click) {}
 
-  MappedInput<S> step(const hal::OperatorInput<S>& in) noexcept {
+  MappedInput<S> step(const io::OperatorInput<S>& in) noexcept {
     MappedInput<S> out;
     out.head = map_pose(in.head);
     for (std::size_t i = 0; i < 2; ++i) {
@@ -116,7 +116,7 @@ class InputMapper {
     bool pad = false;
   };
 
-  MappedPose<S> map_pose(const hal::TrackedPose<S>& t) const noexcept {
+  MappedPose<S> map_pose(const io::TrackedPose<S>& t) const noexcept {
     MappedPose<S> m;
     m.valid = pose_msg_valid(t.pose, quat_tol_);
     m.tracked = t.tracked;
@@ -130,7 +130,7 @@ class InputMapper {
     return math::isfinite(v) && !(v < lo) && !(hi < v);
   }
 
-  MappedHand<S> map_hand(const hal::ControllerInput<S>& c, hal::InputDevice device,
+  MappedHand<S> map_hand(const io::ControllerInput<S>& c, io::InputDevice device,
                          HandState& st) const noexcept {
     MappedHand<S> h;
     h.pose = map_pose(c.pose);
@@ -146,7 +146,7 @@ class InputMapper {
       return h;
     }
     h.pad = c.pad;
-    if (device == hal::InputDevice::kQuest3) {
+    if (device == io::InputDevice::kQuest3) {
       st.grip = hysteresis(st.grip, c.grip, analog_on_, analog_off_);
       st.trigger = hysteresis(st.trigger, c.trigger, analog_on_, analog_off_);
       const S r = math::safe_sqrt(c.pad[0] * c.pad[0] + c.pad[1] * c.pad[1]);

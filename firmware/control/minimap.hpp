@@ -1,6 +1,6 @@
 #pragma once
 // The obstacle mini-map of the operator's GUI: the nearest return in each of
-// hal::kMiniMapPoints equal sectors around the base, in the base frame, and the proximity
+// io::kMiniMapPoints equal sectors around the base, in the base frame, and the proximity
 // state (red below 0.1 m from the footprint, the paper's). Recomputed only when a new scan
 // arrives (scans come at 10-40 Hz, the loop at 500 Hz); ray directions by a rotation
 // recurrence, so a scan costs two sin/cos pairs, not one per ray.
@@ -8,9 +8,9 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/io/robot_state.hpp"
+#include "firmware/io/status.hpp"
 #include "firmware/math/scalar.hpp"
-#include "hal/robot_state.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::control {
 
@@ -23,7 +23,7 @@ class MiniMapBuilder {
         caution_(math::from_double<S>(caution_m)) {}
 
   /// The map for `scan`; the previous one when the scan's sequence has not changed.
-  const hal::MiniMap<S>& step(const hal::RangeScan<S>& scan) noexcept {
+  const io::MiniMap<S>& step(const io::RangeScan<S>& scan) noexcept {
     if (built_ && scan.sequence == sequence_) {
       return map_;
     }
@@ -33,12 +33,12 @@ class MiniMapBuilder {
     return map_;
   }
 
-  const hal::MiniMap<S>& map() const noexcept { return map_; }
+  const io::MiniMap<S>& map() const noexcept { return map_; }
 
  private:
-  static constexpr std::size_t kSectors = hal::kMiniMapPoints;
+  static constexpr std::size_t kSectors = io::kMiniMapPoints;
 
-  void build(const hal::RangeScan<S>& scan) noexcept {
+  void build(const io::RangeScan<S>& scan) noexcept {
     std::array<S, kSectors> best{};
     std::array<std::array<S, 2>, kSectors> pts{};
     std::array<bool, kSectors> hit{};
@@ -55,7 +55,7 @@ class MiniMapBuilder {
                              math::isfinite(scan.angle_increment_rad) &&
                              math::isfinite(scan.range_max_m);
     const std::size_t n =
-        !geometry_ok ? 0U : (scan.count < hal::kMaxScanRays ? scan.count : hal::kMaxScanRays);
+        !geometry_ok ? 0U : (scan.count < io::kMaxScanRays ? scan.count : io::kMaxScanRays);
     for (std::size_t i = 0; i < n; ++i) {
       const S r = scan.ranges_m[i];
       if (math::isfinite(r) && S(0) < r && r < scan.range_max_m) {
@@ -79,7 +79,7 @@ class MiniMapBuilder {
       s = s * ci + c * si;
       c = c2;
     }
-    map_ = hal::MiniMap<S>{};
+    map_ = io::MiniMap<S>{};
     for (std::size_t k = 0; k < kSectors; ++k) {
       if (hit[k]) {
         map_.points_m[map_.count] = pts[k];
@@ -91,21 +91,21 @@ class MiniMapBuilder {
     // "0 m" (which the measures would count as touching an obstacle on every tick).
     if (n == 0U || !(S(0) < scan.range_max_m)) {
       map_.min_distance_m = S(-1);
-      map_.proximity = hal::Proximity::kNoScan;
+      map_.proximity = io::Proximity::kNoScan;
       return;
     }
     // No return at all: report the scan's range as the distance (nothing in sight).
     const S d = any ? nearest - footprint_ : scan.range_max_m;
     map_.min_distance_m = math::max(d, S(0));
-    map_.proximity = map_.min_distance_m < red_       ? hal::Proximity::kRed
-                     : map_.min_distance_m < caution_ ? hal::Proximity::kCaution
-                                                      : hal::Proximity::kClear;
+    map_.proximity = map_.min_distance_m < red_       ? io::Proximity::kRed
+                     : map_.min_distance_m < caution_ ? io::Proximity::kCaution
+                                                      : io::Proximity::kClear;
   }
 
   S footprint_, red_, caution_;
   bool built_ = false;
   std::uint32_t sequence_ = 0;
-  hal::MiniMap<S> map_{};
+  io::MiniMap<S> map_{};
 };
 
 }  // namespace teleop::control

@@ -7,9 +7,9 @@
 #include <cstdint>
 
 #include "firmware/control/pad_mapping.hpp"
+#include "firmware/io/status.hpp"
 #include "firmware/math/rounding.hpp"
 #include "firmware/robots/robot_spec.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::control {
 
@@ -69,7 +69,7 @@ class TorsoController {
           // exactly one step away from it.
           anchor_ = math::clamp(t, lo_, hi_);
           steps_ = 0;
-          out.limits |= hal::kLimitTorso;
+          out.limits |= io::kLimitTorso;
         }
       }
       prev_ = in.right_pad;

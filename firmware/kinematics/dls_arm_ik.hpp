@@ -6,18 +6,18 @@
 
 #include <array>
 
+#include "firmware/kinematics/arm_spec.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
-#include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
 
 template <class S>
 class DlsArmIk {
  public:
-  static constexpr std::size_t kN = robots::kArmJoints;
+  static constexpr std::size_t kN = kArmJoints;
 
   /// Converts the spec once; solve() then does bounded work.
-  explicit DlsArmIk(const robots::ArmSpec& spec) noexcept : chain_(spec) {}
+  explicit DlsArmIk(const ArmSpec& spec) noexcept : chain_(spec) {}
 
   /// Joints reaching `target_in_torso_link` (tool pose), seeded at q_prev. An invalid target
   /// (non-finite, non-orthonormal rotation) returns q_prev with kInvalidInput.

@@ -12,12 +12,12 @@
 
 #include <array>
 
+#include "firmware/kinematics/arm_spec.hpp"
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/kinematics/detail/ik_input.hpp"
 #include "firmware/kinematics/detail/srs_core.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
-#include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
 
@@ -42,7 +42,7 @@ class G1ArmIk {
   static constexpr double kOrientationScaleM = 0.2;
 
   /// Converts the spec once: the exact chain and its S-R-S model.
-  explicit G1ArmIk(const robots::ArmSpec& spec) noexcept
+  explicit G1ArmIk(const ArmSpec& spec) noexcept
       : chain_(spec),
         model_geometry_(detail::srs_geometry_from_chain(chain_, true)),
         model_(model_geometry_, lowers(chain_), uppers(chain_)) {}

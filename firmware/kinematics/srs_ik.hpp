@@ -7,12 +7,12 @@
 
 #include <array>
 
+#include "firmware/kinematics/arm_spec.hpp"
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/kinematics/detail/ik_input.hpp"
 #include "firmware/kinematics/detail/srs_core.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
-#include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
 
@@ -22,7 +22,7 @@ class SrsArmIk {
   using Joints = std::array<S, 7>;
 
   /// Converts the spec once (chain data, S-R-S geometry, limit tables).
-  explicit SrsArmIk(const robots::ArmSpec& spec) noexcept
+  explicit SrsArmIk(const ArmSpec& spec) noexcept
       : chain_(spec),
         core_(detail::srs_geometry_from_chain(chain_, false), lowers(chain_), uppers(chain_)) {}
 

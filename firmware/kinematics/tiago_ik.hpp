@@ -23,13 +23,13 @@
 #include <cstdint>
 #include <initializer_list>
 
+#include "firmware/kinematics/arm_spec.hpp"
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
 #include "firmware/kinematics/tiago_ik_config.hpp"
 #include "firmware/kinematics/tiago_ik_detail.hpp"
 #include "firmware/kinematics/tiago_ik_job.hpp"
-#include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::kinematics {
 
@@ -50,8 +50,8 @@ class TiagoArmIk {
   static constexpr int kHalfUnits = 2;          ///< one elbow solution's 4 branches
   static constexpr int kDlsIterationUnits = 3;  ///< one DLS iteration (frames, Jacobian, 2 solves)
 
-  /// `spec`: the arm as robots::make_arm builds it (either side).
-  explicit TiagoArmIk(const robots::ArmSpec& spec,
+  /// `spec`: the arm as make_arm in firmware/robots builds it (either side).
+  explicit TiagoArmIk(const ArmSpec& spec,
                       const TiagoIkConfig& config = default_tiago_ik_config<S>(),
                       const IkTolerance<S>& tolerance = default_ik_tolerance<S>()) noexcept
       : chain_(spec),
@@ -731,8 +731,7 @@ class TiagoArmIk {
 template <class S>
 class TiagoMcuArmIk : public TiagoArmIk<S> {
  public:
-  explicit TiagoMcuArmIk(const robots::ArmSpec& spec) noexcept
-      : TiagoArmIk<S>(spec, kTiagoMcuIkConfig) {}
+  explicit TiagoMcuArmIk(const ArmSpec& spec) noexcept : TiagoArmIk<S>(spec, kTiagoMcuIkConfig) {}
 };
 
 }  // namespace teleop::kinematics

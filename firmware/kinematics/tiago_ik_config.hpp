@@ -50,7 +50,7 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
   return c;
 }
 
-/// The configuration of the microcontroller profile (robots::TiagoMcuProfile), whatever
+/// The configuration of the microcontroller profile (profiles::TiagoMcuProfile), whatever
 /// the scalar: the fixed-point bounds above, and a warm answer trusted up to
 /// warm_jump_rad = 1 rad (just under the controller's IK jump rejection) instead of
 /// 0.35. When the hand outruns the joints' speed limits the command lags, and the warm

@@ -18,7 +18,7 @@ struct Measures {
   std::uint32_t ticks = 0;  ///< tick records accumulated
   double run_s = 0.0;       ///< ticks * period [s]
 
-  // Activation time per component [s] (hal::ActiveFlag bits).
+  // Activation time per component [s] (io::ActiveFlag bits).
   double head_active_s = 0.0;
   double torso_active_s = 0.0;
   double left_arm_active_s = 0.0;
@@ -50,7 +50,7 @@ struct Measures {
   double near_obstacle_s = 0.0;
   std::uint32_t near_obstacle_episodes = 0;  ///< maximal runs of near ticks
 
-  // Limits [s] (hal::LimitFlag bits).
+  // Limits [s] (io::LimitFlag bits).
   double left_arm_length_limit_s = 0.0;   ///< kLimitLeftArmExtension
   double right_arm_length_limit_s = 0.0;  ///< kLimitRightArmExtension
   double arm_length_limit_s = 0.0;        ///< either arm

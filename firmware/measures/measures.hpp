@@ -1,15 +1,15 @@
 #pragma once
-// The study's measures, accumulated online from one hal::TickRecord per tick: bounded work
+// The study's measures, accumulated online from one io::TickRecord per tick: bounded work
 // and fixed memory per tick, no log kept. Time is ticks times the fixed period given at
 // construction. Definitions: docs/measures.md; the result and its table: measure_table.hpp.
 
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/io/status.hpp"
+#include "firmware/io/tick_record.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/measures/measure_table.hpp"
-#include "hal/status.hpp"
-#include "hal/tick_record.hpp"
 
 namespace teleop::measures {
 
@@ -40,15 +40,15 @@ class MeasuresAccumulator {
   }
 
   /// Adds one tick.
-  void add(const hal::TickRecord<S>& r) noexcept {
+  void add(const io::TickRecord<S>& r) noexcept {
     ++ticks_;
     const std::uint32_t a = r.active;
-    const bool head = (a & hal::kActiveHead) != 0;
-    const bool torso = (a & hal::kActiveTorso) != 0;
-    const bool left = (a & hal::kActiveLeftArm) != 0;
-    const bool right = (a & hal::kActiveRightArm) != 0;
+    const bool head = (a & io::kActiveHead) != 0;
+    const bool torso = (a & io::kActiveTorso) != 0;
+    const bool left = (a & io::kActiveLeftArm) != 0;
+    const bool right = (a & io::kActiveRightArm) != 0;
     const bool arm = left || right;
-    const bool base = (a & hal::kActiveBase) != 0;
+    const bool base = (a & io::kActiveBase) != 0;
     const bool any = head || torso || arm || base;
 
     head_ += count_if(head);
@@ -81,7 +81,7 @@ class MeasuresAccumulator {
       idle_run_ = 0;
     }
 
-    const bool lost = (r.input_flags & hal::kInputLost) != 0;
+    const bool lost = (r.input_flags & io::kInputLost) != 0;
     input_lost_ += count_if(lost);
     if (!lost) {
       for (std::size_t side = 0; side < 2; ++side) {
@@ -100,13 +100,13 @@ class MeasuresAccumulator {
     was_near_ = near;
 
     const std::uint32_t l = r.limits_hit;
-    const bool left_ext = (l & hal::kLimitLeftArmExtension) != 0;
-    const bool right_ext = (l & hal::kLimitRightArmExtension) != 0;
+    const bool left_ext = (l & io::kLimitLeftArmExtension) != 0;
+    const bool right_ext = (l & io::kLimitRightArmExtension) != 0;
     left_ext_ += count_if(left_ext);
     right_ext_ += count_if(right_ext);
     any_ext_ += count_if(left_ext || right_ext);
-    head_pan_ += count_if((l & hal::kLimitHeadPan) != 0);
-    head_tilt_ += count_if((l & hal::kLimitHeadTilt) != 0);
+    head_pan_ += count_if((l & io::kLimitHeadPan) != 0);
+    head_tilt_ += count_if((l & io::kLimitHeadTilt) != 0);
     damping_ += count_if(r.damping_active);
   }
 

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/io/operator_input.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/protocol/packet.hpp"
-#include "hal/operator_input.hpp"
 
 namespace teleop::protocol {
 
@@ -87,7 +87,7 @@ bool get_pose(std::span<const std::uint8_t> b, std::size_t at, math::PoseMsg<S>&
 }
 
 template <class S>
-bool hand_in_range(const hal::ControllerInput<S>& h) noexcept {
+bool hand_in_range(const io::ControllerInput<S>& h) noexcept {
   return pose_in_range(h.pose.pose) && in_range(wire(h.grip), 0.0F, 1.0F) &&
          in_range(wire(h.trigger), 0.0F, 1.0F) && in_range(wire(h.pad[0]), -1.0F, 1.0F) &&
          in_range(wire(h.pad[1]), -1.0F, 1.0F);
@@ -99,13 +99,13 @@ bool hand_in_range(const hal::ControllerInput<S>& h) noexcept {
 /// within kMaxPositionM, quaternion components within kMaxQuatComponent) or the device is
 /// unknown: a sender never emits a packet the robot would reject.
 template <class S>
-EncodeResult encode(const hal::OperatorInput<S>& in, std::span<std::uint8_t> out) noexcept {
+EncodeResult encode(const io::OperatorInput<S>& in, std::span<std::uint8_t> out) noexcept {
   using namespace detail;
   if (out.size() < kOperatorInputBytes) {
     return {ProtocolStatus::kTooShort, 0};
   }
   const auto device = static_cast<std::uint8_t>(in.device);
-  if (device > static_cast<std::uint8_t>(hal::InputDevice::kQuest3) ||
+  if (device > static_cast<std::uint8_t>(io::InputDevice::kQuest3) ||
       !pose_in_range(in.head.pose) || !hand_in_range(in.hands[0]) || !hand_in_range(in.hands[1])) {
     return {ProtocolStatus::kBadValue, 0};
   }
@@ -115,7 +115,7 @@ EncodeResult encode(const hal::OperatorInput<S>& in, std::span<std::uint8_t> out
   put_u16(out, kOffReserved, 0);
   put_pose(out, kOffHeadPose, in.head.pose);
   for (std::size_t side = 0; side < 2; ++side) {
-    const hal::ControllerInput<S>& h = in.hands[side];
+    const io::ControllerInput<S>& h = in.hands[side];
     const std::size_t at = kOffHands + side * kHandBytes;
     put_pose(out, at, h.pose.pose);
     put_f32(out, at + kHandGrip, wire(h.grip));
@@ -139,25 +139,25 @@ EncodeResult encode(const hal::OperatorInput<S>& in, std::span<std::uint8_t> out
 /// order of checks; kBadValue for the ranges of encode(), an unknown device or a reserved
 /// bit or byte that is not zero.
 template <class S>
-DecodeResult<hal::OperatorInput<S>> decode_operator_input(
+DecodeResult<io::OperatorInput<S>> decode_operator_input(
     std::span<const std::uint8_t> in) noexcept {
   using namespace detail;
-  DecodeResult<hal::OperatorInput<S>> r;
+  DecodeResult<io::OperatorInput<S>> r;
   r.status = check_frame(in, kOperatorInputMagic, kOperatorInputBytes);
   if (r.status != ProtocolStatus::kOk) {
     return r;
   }
-  hal::OperatorInput<S> v;
+  io::OperatorInput<S> v;
   v.sequence = get_u32(in, kOffSequence);
   const std::uint8_t device = get_u8(in, kOffDevice);
   const std::uint8_t head_flags = get_u8(in, kOffHeadFlags);
-  bool ok = device <= static_cast<std::uint8_t>(hal::InputDevice::kQuest3) &&
+  bool ok = device <= static_cast<std::uint8_t>(io::InputDevice::kQuest3) &&
             (head_flags & ~kBitTracked) == 0 && get_u16(in, kOffReserved) == 0;
-  v.device = ok ? static_cast<hal::InputDevice>(device) : hal::InputDevice::kViveWand;
+  v.device = ok ? static_cast<io::InputDevice>(device) : io::InputDevice::kViveWand;
   v.head.tracked = (head_flags & kBitTracked) != 0;
   ok = get_pose(in, kOffHeadPose, v.head.pose) && ok;
   for (std::size_t side = 0; side < 2 && ok; ++side) {
-    hal::ControllerInput<S>& h = v.hands[side];
+    io::ControllerInput<S>& h = v.hands[side];
     const std::size_t at = kOffHands + side * kHandBytes;
     ok = get_pose(in, at, h.pose.pose);
     const float grip = get_f32(in, at + kHandGrip);

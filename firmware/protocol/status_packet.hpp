@@ -1,5 +1,5 @@
 #pragma once
-// The status packet (robot -> headset GUI), version 1, 636 bytes: every field of hal::Status
+// The status packet (robot -> headset GUI), version 1, 636 bytes: every field of io::Status
 // the GUI shows. The header's sequence is Status::tick. Mini-map points past `count` travel
 // as zeros and decode as zeros, so the packet is a pure function of what the GUI may show.
 // Layout table: docs/protocol.md.
@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/io/status.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/protocol/packet.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::protocol {
 
@@ -35,7 +35,7 @@ inline constexpr std::size_t kOffProximity = 49;
 inline constexpr std::size_t kOffCount = 50;
 inline constexpr std::size_t kOffMinDistance = 52;
 inline constexpr std::size_t kOffPoints = 56;
-static_assert(kOffPoints + hal::kMiniMapPoints * 8 + kCrcBytes == kStatusBytes);
+static_assert(kOffPoints + io::kMiniMapPoints * 8 + kCrcBytes == kStatusBytes);
 
 inline constexpr std::uint8_t kArmEngaged = 1U << 0;
 inline constexpr std::uint8_t kArmHoming = 1U << 1;
@@ -51,14 +51,14 @@ inline bool magnitude_ok(float v) noexcept {
 }
 
 template <class S>
-bool status_in_range(const hal::Status<S>& s) noexcept {
-  bool ok = s.minimap.count <= hal::kMiniMapPoints &&
+bool status_in_range(const io::Status<S>& s) noexcept {
+  bool ok = s.minimap.count <= io::kMiniMapPoints &&
             static_cast<std::uint8_t>(s.minimap.proximity) <=
-                static_cast<std::uint8_t>(hal::Proximity::kNoScan) &&
+                static_cast<std::uint8_t>(io::Proximity::kNoScan) &&
             magnitude_ok(wire(s.torso_lift_m)) && in_range(wire(s.torso_fraction), 0.0F, 1.0F) &&
             in_range(wire(s.remaining_s), 0.0F, kMaxStatusMagnitude) &&
             magnitude_ok(wire(s.minimap.min_distance_m));
-  for (const hal::ArmStatus<S>& a : s.arms) {
+  for (const io::ArmStatus<S>& a : s.arms) {
     ok = ok && magnitude_ok(wire(a.extension_m));
   }
   for (std::size_t i = 0; ok && i < s.minimap.count; ++i) {
@@ -74,7 +74,7 @@ bool status_in_range(const hal::Status<S>& s) noexcept {
 /// [0, 1], remaining_s is negative, the mini-map count exceeds kMiniMapPoints or the
 /// proximity is unknown.
 template <class S>
-EncodeResult encode(const hal::Status<S>& s, std::span<std::uint8_t> out) noexcept {
+EncodeResult encode(const io::Status<S>& s, std::span<std::uint8_t> out) noexcept {
   using namespace status_detail;
   if (out.size() < kStatusBytes) {
     return {ProtocolStatus::kTooShort, 0};
@@ -84,7 +84,7 @@ EncodeResult encode(const hal::Status<S>& s, std::span<std::uint8_t> out) noexce
   }
   put_header(out, kStatusMagic, kStatusBytes, s.tick);
   for (std::size_t side = 0; side < 2; ++side) {
-    const hal::ArmStatus<S>& a = s.arms[side];
+    const io::ArmStatus<S>& a = s.arms[side];
     const std::size_t at = kOffArms + side * kArmBytes;
     std::uint8_t flags = 0;
     flags |= a.engaged ? kArmEngaged : std::uint8_t{0};
@@ -108,7 +108,7 @@ EncodeResult encode(const hal::Status<S>& s, std::span<std::uint8_t> out) noexce
   put_u8(out, kOffProximity, static_cast<std::uint8_t>(s.minimap.proximity));
   put_u16(out, kOffCount, s.minimap.count);
   put_f32(out, kOffMinDistance, wire(s.minimap.min_distance_m));
-  for (std::size_t i = 0; i < hal::kMiniMapPoints; ++i) {
+  for (std::size_t i = 0; i < io::kMiniMapPoints; ++i) {
     const bool used = i < s.minimap.count;
     put_f32(out, kOffPoints + 8 * i, used ? wire(s.minimap.points_m[i][0]) : 0.0F);
     put_f32(out, kOffPoints + 8 * i + 4, used ? wire(s.minimap.points_m[i][1]) : 0.0F);
@@ -120,9 +120,9 @@ EncodeResult encode(const hal::Status<S>& s, std::span<std::uint8_t> out) noexce
 /// Decodes one status datagram (exactly one packet); kBadValue for the ranges of encode(),
 /// or a reserved bit or byte that is not zero.
 template <class S>
-DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noexcept {
+DecodeResult<io::Status<S>> decode_status(std::span<const std::uint8_t> in) noexcept {
   using namespace status_detail;
-  DecodeResult<hal::Status<S>> r;
+  DecodeResult<io::Status<S>> r;
   r.status = check_frame(in, kStatusMagic, kStatusBytes);
   if (r.status != ProtocolStatus::kOk) {
     return r;
@@ -135,15 +135,15 @@ DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noe
   const float remaining = get_f32(in, kOffRemaining);
   const float min_distance = get_f32(in, kOffMinDistance);
   bool ok = (flags & ~kFlagsMask) == 0 &&
-            proximity <= static_cast<std::uint8_t>(hal::Proximity::kNoScan) &&
-            count <= hal::kMiniMapPoints && magnitude_ok(lift) && in_range(fraction, 0.0F, 1.0F) &&
+            proximity <= static_cast<std::uint8_t>(io::Proximity::kNoScan) &&
+            count <= io::kMiniMapPoints && magnitude_ok(lift) && in_range(fraction, 0.0F, 1.0F) &&
             in_range(remaining, 0.0F, kMaxStatusMagnitude) && magnitude_ok(min_distance);
   for (std::size_t side = 0; ok && side < 2; ++side) {
     const std::size_t at = kOffArms + side * kArmBytes;
     ok = (get_u8(in, at) & ~kArmMask) == 0 && get_u16(in, at + 2) == 0 &&
          magnitude_ok(get_f32(in, at + 4));
   }
-  for (std::size_t i = 0; ok && i < hal::kMiniMapPoints; ++i) {
+  for (std::size_t i = 0; ok && i < io::kMiniMapPoints; ++i) {
     const float x = get_f32(in, kOffPoints + 8 * i);
     const float y = get_f32(in, kOffPoints + 8 * i + 4);
     ok = i < count ? magnitude_ok(x) && magnitude_ok(y) : x == 0.0F && y == 0.0F;
@@ -152,12 +152,12 @@ DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noe
     r.status = ProtocolStatus::kBadValue;
     return r;
   }
-  hal::Status<S>& s = r.value;
+  io::Status<S>& s = r.value;
   s.tick = get_u32(in, kOffSequence);
   for (std::size_t side = 0; side < 2; ++side) {
     const std::size_t at = kOffArms + side * kArmBytes;
     const std::uint8_t arm = get_u8(in, at);
-    hal::ArmStatus<S>& a = s.arms[side];
+    io::ArmStatus<S>& a = s.arms[side];
     a.engaged = (arm & kArmEngaged) != 0;
     a.homing = (arm & kArmHoming) != 0;
     a.gripper_closed = (arm & kArmGripperClosed) != 0;
@@ -172,7 +172,7 @@ DecodeResult<hal::Status<S>> decode_status(std::span<const std::uint8_t> in) noe
   s.input_flags = get_u32(in, kOffInputFlags);
   s.damping_active = (flags & kDamping) != 0;
   s.has_time_limit = (flags & kHasTimeLimit) != 0;
-  s.minimap.proximity = static_cast<hal::Proximity>(proximity);
+  s.minimap.proximity = static_cast<io::Proximity>(proximity);
   s.minimap.count = count;
   s.minimap.min_distance_m = from_wire<S>(min_distance);
   for (std::size_t i = 0; i < count; ++i) {

@@ -6,15 +6,15 @@
 #include <array>
 #include <cstddef>
 
-#include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/arm_spec.hpp"
 
 namespace teleop::robots {
 
-inline constexpr std::size_t kArmJoints = 7;
+inline constexpr std::size_t kArmJoints = kinematics::kArmJoints;
 inline constexpr std::size_t kLeft = 0;
 inline constexpr std::size_t kRight = 1;
 
-using ArmSpec = kinematics::ChainSpec<kArmJoints>;
+using ArmSpec = kinematics::ArmSpec;
 
 struct HeadSpec {
   math::OriginSpec pan_origin;            ///< pan joint in the torso link frame (axis z)

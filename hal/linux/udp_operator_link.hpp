@@ -19,11 +19,11 @@
 #include <cstdint>
 #include <span>
 
+#include "firmware/io/operator_input.hpp"
+#include "firmware/io/status.hpp"
 #include "firmware/protocol/operator_input_packet.hpp"
 #include "firmware/protocol/sequence_filter.hpp"
 #include "firmware/protocol/status_packet.hpp"
-#include "hal/operator_input.hpp"
-#include "hal/status.hpp"
 
 namespace teleop::hal {
 
@@ -186,17 +186,17 @@ class UdpOperatorLink {
   bool has_input() const noexcept { return has_input_; }
 
   /// The newest accepted input (default-constructed, sequence 0, before the first).
-  const OperatorInput<S>& latest() const noexcept { return latest_; }
+  const io::OperatorInput<S>& latest() const noexcept { return latest_; }
 
   /// HAL read_input: polls, then copies the newest input (the previous one again, same
   /// sequence, when nothing new arrived, so the core can see the link go stale).
-  void read_input(OperatorInput<S>& in) noexcept {
+  void read_input(io::OperatorInput<S>& in) noexcept {
     poll_input();
     in = latest_;
   }
 
   /// Encodes and sends one status packet without blocking.
-  LinkStatus send_status(const Status<S>& s) noexcept {
+  LinkStatus send_status(const io::Status<S>& s) noexcept {
     if (fd_ < 0) {
       return LinkStatus::kNotOpen;
     }
@@ -220,14 +220,14 @@ class UdpOperatorLink {
   }
 
   /// HAL publish_status: send_status() with the outcome left in the counters.
-  void publish_status(const Status<S>& s) noexcept { (void)send_status(s); }
+  void publish_status(const io::Status<S>& s) noexcept { (void)send_status(s); }
 
   const LinkCounters& counters() const noexcept { return counters_; }
 
  private:
   // Everything open() resets, so that re-opening starts from a clean state.
   void reset_state() noexcept {
-    latest_ = OperatorInput<S>{};
+    latest_ = io::OperatorInput<S>{};
     has_input_ = false;
     has_sender_ = false;
     has_dest_ = false;
@@ -250,7 +250,7 @@ class UdpOperatorLink {
   int fd_ = -1;
   UdpLinkConfig config_{};
   protocol::SequenceFilter filter_{};
-  OperatorInput<S> latest_{};
+  io::OperatorInput<S> latest_{};
   bool has_input_ = false;
   sockaddr_in sender_{};
   bool has_sender_ = false;

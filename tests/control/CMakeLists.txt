@@ -1,4 +1,5 @@
 teleop_add_test(test_control EMBEDDED SOURCES
+  activity_test.cpp
   input_mapping_test.cpp
   head_test.cpp
   arm_test.cpp

@@ -16,22 +16,17 @@ using testing::Loop;
 constexpr std::size_t kL = robots::kLeft;
 constexpr std::size_t kR = robots::kRight;
 
-/// TIAGo with the arms taking turns (period 2) and a given work budget per IK tick.
-template <int kPeriod, int kWork>
-struct ScheduledProfile {
-  static constexpr const robots::RobotSpec& kSpec = robots::kTiagoSpec;
-  static constexpr ControlParams kParams = [] {
-    ControlParams p = robots::kTiagoParams;
-    p.arm_ik_period_ticks = kPeriod;
-    p.arm_ik_work_per_tick = kWork;
-    return p;
-  }();
-  template <class S>
-  using ArmIk = robots::TiagoProfile::ArmIk<S>;
-};
+/// TIAGo's parameters with the arms taking turns every `period` ticks and `work` units per
+/// IK tick.
+ControlParams scheduled(int period, int work) {
+  ControlParams p = profiles::kTiagoParams;
+  p.arm_ik_period_ticks = period;
+  p.arm_ik_work_per_tick = work;
+  return p;
+}
 
-using Alternating = ScheduledProfile<2, 0>;
-using Starved = ScheduledProfile<1, 2>;
+const ControlParams kAlternating = scheduled(2, 0);
+const ControlParams kStarved = scheduled(1, 2);
 
 using Joints = std::array<double, 7>;
 
@@ -48,8 +43,7 @@ double max_abs(const Joints& a) {
 }
 
 /// Engages both arms (clutch clicks) and lets the loop settle on an even tick.
-template <class Profile>
-void engage_both(Loop<double, Profile>& loop) {
+void engage_both(Loop<double>& loop) {
   loop.run(5);
   loop.click_grip(kL);
   loop.click_grip(kR);
@@ -61,7 +55,7 @@ void engage_both(Loop<double, Profile>& loop) {
 
 TEST(ArmSchedule, PeriodTwo_ArmsSolveOnAlternateTicks_AndGlideInTwoEqualSteps) {
   // GIVEN both arms engaged and still, the next tick even (the left arm's IK tick)
-  Loop<double, Alternating> mcu;
+  Loop<double> mcu(kAlternating);
   Loop<double> every_tick;  // the same operator, both arms solved every tick
   engage_both(mcu);
   engage_both(every_tick);
@@ -104,7 +98,7 @@ TEST(ArmSchedule, PeriodTwo_ArmsSolveOnAlternateTicks_AndGlideInTwoEqualSteps) {
 TEST(ArmSchedule, PeriodTwo_StepsStayWithinTheJointSpeedLimits) {
   // A hand sweep fast enough to saturate the speed limits: every tick's joint step stays
   // within max velocity * period, on the gliding ticks too.
-  Loop<double, Alternating> mcu;
+  Loop<double> mcu(kAlternating);
   engage_both(mcu);
   Joints prev = mcu.last.command.arm_q_rad[kR];
   bool limited = false;
@@ -116,7 +110,7 @@ TEST(ArmSchedule, PeriodTwo_StepsStayWithinTheJointSpeedLimits) {
       const double cap = robots::kTiagoSpec.arms[kR].joints[j].max_velocity_radps / 500.0;
       ASSERT_LE(std::abs(q[j] - prev[j]), cap * (1.0 + 1e-9)) << "tick " << k << " joint " << j;
     }
-    limited = limited || (out.status.limits_hit & hal::kLimitJointVelocity) != 0;
+    limited = limited || (out.status.limits_hit & io::kLimitJointVelocity) != 0;
     prev = q;
   }
   EXPECT_TRUE(limited);
@@ -127,7 +121,7 @@ TEST(ArmSchedule, StarvedBudget_PendingArmClosesOnItsLastAnswer_AndCatchesUp) {
   // hand ran ahead of the rate-limited command, so the full search must scan) continues
   // over several ticks, reported as kPending. Meanwhile the arm only closes on its last
   // accepted answer: each joint moves monotonically toward it, within its speed limit.
-  Loop<double, Starved> loop;
+  Loop<double> loop(kStarved);
   engage_both(loop);
   int pending_ticks = 0;
   int moving_pending = 0;
@@ -170,7 +164,7 @@ TEST(ArmSchedule, StarvedBudget_PendingArmClosesOnItsLastAnswer_AndCatchesUp) {
 TEST(ArmSchedule, PausingDropsAPendingSolve) {
   // A solve pending when the clutch pauses the arm is dropped: the paused arm is still and
   // reports no IK status of its own; re-engaging starts from the current command.
-  Loop<double, Starved> loop;
+  Loop<double> loop(kStarved);
   engage_both(loop);
   bool saw_pending = false;
   for (int k = 0; k < 20 && !saw_pending; ++k) {

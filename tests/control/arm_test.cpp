@@ -12,16 +12,11 @@ constexpr std::size_t kR = robots::kRight;
 constexpr std::size_t kL = robots::kLeft;
 
 /// TIAGo with the dead-man clutch.
-struct TiagoHoldProfile {
-  static constexpr const robots::RobotSpec& kSpec = robots::kTiagoSpec;
-  static constexpr ControlParams kParams = [] {
-    ControlParams p = robots::kTiagoParams;
-    p.clutch = ClutchMode::kHold;
-    return p;
-  }();
-  template <class S>
-  using ArmIk = robots::TiagoProfile::ArmIk<S>;
-};
+const ControlParams kHold = [] {
+  ControlParams p = profiles::kTiagoParams;
+  p.clutch = ClutchMode::kHold;
+  return p;
+}();
 
 double max_abs_diff(const std::array<double, 7>& a, const std::array<double, 7>& b) {
   double m = 0.0;
@@ -121,7 +116,7 @@ TEST(Arm, MenuBringsTheArmHomeInTheExpectedTimeUnderTheVelocityLimit) {
   double ratio = 0.0;
   for (std::size_t j = 0; j < 7; ++j) {
     step[j] = robots::kTiagoSpec.arms[kR].joints[j].max_velocity_radps *
-              robots::kTiagoParams.home_velocity_scale * 0.002;
+              profiles::kTiagoParams.home_velocity_scale * 0.002;
     ratio = std::max(ratio, std::abs(home[j] - start[j]) / step[j]);
   }
   const int expected_ticks = static_cast<int>(std::ceil(ratio));
@@ -144,7 +139,7 @@ TEST(Arm, MenuBringsTheArmHomeInTheExpectedTimeUnderTheVelocityLimit) {
 }
 
 TEST(Arm, HoldModeEngagesOnlyWhileTheGripIsHeld) {
-  Loop<double, TiagoHoldProfile> loop;
+  Loop<double> loop(kHold);
   loop.run(5);
   loop.grip(kR, true);
   EXPECT_TRUE(loop.tick().status.arms[kR].engaged);
@@ -154,7 +149,7 @@ TEST(Arm, HoldModeEngagesOnlyWhileTheGripIsHeld) {
 }
 
 TEST(Arm, HoldModeNeedsAReleaseAfterTrackingLoss) {
-  Loop<double, TiagoHoldProfile> loop;
+  Loop<double> loop(kHold);
   loop.run(5);
   loop.grip(kR, true);
   loop.run(5);
@@ -177,10 +172,10 @@ TEST(Arm, APoseJumpIsTrackingLossTheArmHoldsAndNeedsReEngaging) {
   const auto out = loop.tick();
   EXPECT_EQ(out.command.arm_q_rad, held);
   EXPECT_FALSE(out.status.arms[kR].engaged);
-  EXPECT_NE(out.status.input_flags & hal::kInputTrackingLostRight, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputTrackingLostRight, 0U);
   sweep(loop, kR, -0.0002, 0.0, 0.0, 20);
   EXPECT_EQ(loop.last.command.arm_q_rad, held);
-  EXPECT_EQ(loop.last.status.input_flags & hal::kInputTrackingLostRight, 0U);
+  EXPECT_EQ(loop.last.status.input_flags & io::kInputTrackingLostRight, 0U);
   loop.click_grip(kR);
   EXPECT_TRUE(loop.last.status.arms[kR].engaged);
 }
@@ -195,7 +190,7 @@ TEST(Arm, UntrackedControllerPausesTheArm) {
   const auto out = loop.tick();
   EXPECT_EQ(out.command.arm_q_rad, held);
   EXPECT_FALSE(out.status.arms[kL].engaged);
-  EXPECT_NE(out.status.input_flags & hal::kInputTrackingLostLeft, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputTrackingLostLeft, 0U);
 }
 
 TEST(Arm, ExtensionAboveDeltaArmRaisesTheWarning) {
@@ -211,7 +206,7 @@ TEST(Arm, ExtensionAboveDeltaArmRaisesTheWarning) {
     const auto out = loop.tick();
     warned = out.status.arms[kR].extension_warning;
     EXPECT_EQ(warned, out.status.arms[kR].extension_m > 0.7);
-    EXPECT_EQ(warned, (out.status.limits_hit & hal::kLimitRightArmExtension) != 0U);
+    EXPECT_EQ(warned, (out.status.limits_hit & io::kLimitRightArmExtension) != 0U);
   }
   EXPECT_TRUE(warned);
 }

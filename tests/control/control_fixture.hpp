@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "firmware/control/core.hpp"
-#include "firmware/robots/profiles.hpp"
+#include "firmware/profiles/profiles.hpp"
 
 namespace teleop::control::testing {
 
@@ -22,10 +22,10 @@ inline long scaled(long n) {
 
 /// The robot at rest: both arms at home, head level, torso at `lift_m`, nothing in sight.
 template <class S, class Profile>
-hal::RobotState<S> initial_state(double lift_m = 0.0) {
-  hal::RobotState<S> st{};
+io::RobotState<S> initial_state(double lift_m = 0.0) {
+  io::RobotState<S> st{};
   for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t j = 0; j < hal::kArmJoints; ++j) {
+    for (std::size_t j = 0; j < io::kArmJoints; ++j) {
       st.arm_q_rad[i][j] = math::from_double<S>(Profile::kSpec.home_q_rad[i][j]);
     }
     st.gripper_opening_m[i] = math::from_double<S>(Profile::kSpec.gripper.max_opening_m);
@@ -38,8 +38,8 @@ hal::RobotState<S> initial_state(double lift_m = 0.0) {
 /// An operator standing still: headset level at 1.6 m, hands in front at chest height,
 /// everything tracked, no button pressed (OpenXR stage frame: x right, y up, -z forward).
 template <class S>
-hal::OperatorInput<S> resting_input(hal::InputDevice device = hal::InputDevice::kViveWand) {
-  hal::OperatorInput<S> in{};
+io::OperatorInput<S> resting_input(io::InputDevice device = io::InputDevice::kViveWand) {
+  io::OperatorInput<S> in{};
   in.device = device;
   in.sequence = 1;
   in.head.tracked = true;
@@ -54,12 +54,16 @@ hal::OperatorInput<S> resting_input(hal::InputDevice device = hal::InputDevice::
 }
 
 /// Core plus its trivial plant, one tick per call.
-template <class S, class Profile = robots::TiagoProfile>
+template <class S, class Profile = profiles::TiagoProfile>
 struct Loop {
   using CoreT = Core<S, Profile>;
   explicit Loop(double lift_m = 0.0, CoreConfig cfg = {},
-                hal::InputDevice device = hal::InputDevice::kViveWand)
-      : core(cfg), in(resting_input<S>(device)), state(initial_state<S, Profile>(lift_m)) {}
+                io::InputDevice device = io::InputDevice::kViveWand,
+                const ControlParams& params = Profile::kDefaultParams)
+      : core(params, cfg), in(resting_input<S>(device)), state(initial_state<S, Profile>(lift_m)) {}
+  /// The profile's robot run with other parameters.
+  explicit Loop(const ControlParams& params, double lift_m = 0.0)
+      : Loop(lift_m, {}, io::InputDevice::kViveWand, params) {}
 
   /// One tick with a fresh sample: the plant then follows the command.
   Output<S> tick() {
@@ -109,8 +113,8 @@ struct Loop {
   }
 
   CoreT core;
-  hal::OperatorInput<S> in;
-  hal::RobotState<S> state;
+  io::OperatorInput<S> in;
+  io::RobotState<S> state;
   Output<S> last{};
 };
 

@@ -11,20 +11,15 @@ using testing::Loop;
 constexpr std::size_t kL = robots::kLeft;
 constexpr std::size_t kR = robots::kRight;
 
-/// TIAGo with the DESIGN section 9 option: the base turns when the head pan is at its limit.
-struct TiagoAssistProfile {
-  static constexpr const robots::RobotSpec& kSpec = robots::kTiagoSpec;
-  static constexpr ControlParams kParams = [] {
-    ControlParams p = robots::kTiagoParams;
-    p.assist.base_yaw_at_head_pan_limit = true;
-    return p;
-  }();
-  template <class S>
-  using ArmIk = robots::TiagoProfile::ArmIk<S>;
-};
+/// TIAGo with the head-pan assist: the base turns when the head pan is at its limit.
+const ControlParams kPanAssist = [] {
+  ControlParams p = profiles::kTiagoParams;
+  p.assist.base_yaw_at_head_pan_limit = true;
+  return p;
+}();
 
 TEST(Quest3, ThumbstickDrivesTorsoWithoutAClick) {
-  Loop<double> loop(0.0, {}, hal::InputDevice::kQuest3);
+  Loop<double> loop(0.0, {}, io::InputDevice::kQuest3);
   loop.run(3);
   loop.right_pad(0.0, 0.8, false);  // no click on a thumbstick
   loop.tick();
@@ -40,7 +35,7 @@ TEST(Quest3, ThumbstickDrivesTorsoWithoutAClick) {
 }
 
 TEST(Quest3, LeftThumbstickDrivesTheBase) {
-  Loop<double> loop(0.0, {}, hal::InputDevice::kQuest3);
+  Loop<double> loop(0.0, {}, io::InputDevice::kQuest3);
   loop.left_pad(0.0, 1.0, false);
   EXPECT_NEAR(loop.tick().command.base.vx_mps, 0.001, 1e-15);
   loop.left_pad(0.0, 0.1, false);  // inside the dead zone
@@ -48,7 +43,7 @@ TEST(Quest3, LeftThumbstickDrivesTheBase) {
 }
 
 TEST(Quest3, AnalogGripTogglesWithHysteresis) {
-  Loop<double> loop(0.0, {}, hal::InputDevice::kQuest3);
+  Loop<double> loop(0.0, {}, io::InputDevice::kQuest3);
   loop.run(3);
   const std::array<double, 6> grip{0.7, 0.5, 0.3, 0.55, 0.7, 0.2};
   const std::array<bool, 6> engaged{true, true, true, true, false, false};
@@ -59,7 +54,7 @@ TEST(Quest3, AnalogGripTogglesWithHysteresis) {
 }
 
 TEST(Quest3, AnalogTriggerClosesAboveItsThreshold) {
-  Loop<double> loop(0.0, {}, hal::InputDevice::kQuest3);
+  Loop<double> loop(0.0, {}, io::InputDevice::kQuest3);
   loop.run(3);
   loop.in.hands[kR].grip = 1.0;
   loop.tick();
@@ -73,20 +68,19 @@ TEST(Quest3, AnalogTriggerClosesAboveItsThreshold) {
   EXPECT_FALSE(loop.tick().command.gripper_closed[kR]);
 }
 
-template <class Profile>
-double yaw_rate_after_looking_far_left() {
-  Loop<double, Profile> loop(0.0);
+double yaw_rate_after_looking_far_left(const ControlParams& params) {
+  Loop<double> loop(params);
   const double yaw = 90.0 * 3.14159265358979323846 / 180.0;
   loop.in.head.pose.orientation_wxyz = {std::cos(yaw / 2), 0.0, std::sin(yaw / 2), 0.0};
   return loop.run(1000).command.base.wz_radps;
 }
 
 TEST(Assist, BaseTurnsTowardTheGazeWhenHeadPanIsAtItsLimit) {
-  EXPECT_EQ(yaw_rate_after_looking_far_left<robots::TiagoProfile>(), 0.0);  // off by default
+  EXPECT_EQ(yaw_rate_after_looking_far_left(profiles::kTiagoParams), 0.0);  // off by default
   // gain 1/s x (90 deg - pan limit), inside the base limits.
   const double beyond =
       90.0 * 3.14159265358979323846 / 180.0 - robots::kTiagoSpec.head.pan_upper_rad;
-  EXPECT_NEAR(yaw_rate_after_looking_far_left<TiagoAssistProfile>(), beyond, 1e-6);
+  EXPECT_NEAR(yaw_rate_after_looking_far_left(kPanAssist), beyond, 1e-6);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ inline constexpr std::uint32_t kTicks = 6000;  // 12 s at 500 Hz
 inline constexpr double kPeriod = 0.002;
 
 struct Script {
-  void operator()(std::uint32_t tick, hal::OperatorInput<double>& in) const {
+  void operator()(std::uint32_t tick, io::OperatorInput<double>& in) const {
     const double t = static_cast<double>(tick) * kPeriod;
     const auto within = [t](double a, double b) { return t >= a && t < b; };
     in = testing::resting_input<double>();
@@ -107,7 +107,7 @@ struct Script {
     }
     // Quest 3 from 10 s: analog grip (hysteresis) and thumbstick torso press.
     if (within(10.0, 11.0)) {
-      in.device = hal::InputDevice::kQuest3;
+      in.device = io::InputDevice::kQuest3;
       l.grip = 0.5 + 0.3 * std::sin(2.0 * 3.14159265358979323846 * 2.0 * (t - 10.0));
       r.trigger = 0.5 + 0.4 * std::sin(2.0 * 3.14159265358979323846 * 1.5 * (t - 10.0));
       r.grip = within(10.2, 10.4) ? 0.8 : 0.1;
@@ -118,8 +118,8 @@ struct Script {
 };
 
 /// The scan the scripted robot sees: a wall 1.2 m ahead, a table leg 0.5 m to the left.
-inline hal::RobotState<double> initial_state() {
-  hal::RobotState<double> st = testing::initial_state<double, robots::TiagoProfile>(0.1);
+inline io::RobotState<double> initial_state() {
+  io::RobotState<double> st = testing::initial_state<double, profiles::TiagoProfile>(0.1);
   st.scan.count = 360;
   st.scan.angle_min_rad = -3.14159265358979323846;
   st.scan.angle_increment_rad = 2.0 * 3.14159265358979323846 / 360.0;
@@ -142,8 +142,8 @@ inline const char* header() {
 }
 
 /// Formats one tick as a CSV row into buf (no newline).
-inline void format_row(char* buf, std::size_t n, const hal::Command<double>& c,
-                       const hal::Status<double>& s, const hal::TickRecord<double>& r) {
+inline void format_row(char* buf, std::size_t n, const io::Command<double>& c,
+                       const io::Status<double>& s, const io::TickRecord<double>& r) {
   int k = std::snprintf(buf, n, "%u,%.17g,%.17g", r.tick, c.head_pan_tilt_rad[0],
                         c.head_pan_tilt_rad[1]);
   for (const auto& arm : c.arm_q_rad) {
@@ -166,14 +166,14 @@ template <class OnRow>
 void run(OnRow on_row) {
   struct Sink {
     OnRow* on_row;
-    void operator()(const hal::Command<double>& c, const hal::Status<double>& s,
-                    const hal::TickRecord<double>& r) const {
+    void operator()(const io::Command<double>& c, const io::Status<double>& s,
+                    const io::TickRecord<double>& r) const {
       char buf[2048];
       format_row(buf, sizeof buf, c, s, r);
       (*on_row)(static_cast<const char*>(buf));
     }
   };
-  Core<double, robots::TiagoProfile> core(CoreConfig{10.0});
+  Core<double, profiles::TiagoProfile> core(profiles::kTiagoParams, CoreConfig{10.0});
   hal::ScriptedHal<double, Script, Sink> hal(Script{}, initial_state(), kPeriod, Sink{&on_row});
   hal::run_ticks(core, hal, kTicks);
 }

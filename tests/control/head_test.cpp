@@ -12,7 +12,7 @@ using testing::Loop;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 /// Sets the headset to a yaw (left positive) about the OpenXR up axis.
-void set_head_yaw(hal::OperatorInput<double>& in, double yaw_rad) {
+void set_head_yaw(io::OperatorInput<double>& in, double yaw_rad) {
   in.head.pose.orientation_wxyz = {std::cos(yaw_rad / 2), 0.0, std::sin(yaw_rad / 2), 0.0};
 }
 
@@ -22,7 +22,7 @@ TEST(Head, LevelHeadsetLooksDownByTheOffset) {
   const auto out = loop.run(200);
   EXPECT_NEAR(out.command.head_pan_tilt_rad[0], 0.0, 1e-12);
   EXPECT_NEAR(out.command.head_pan_tilt_rad[1], 30.0 * kDeg, 1e-12);
-  EXPECT_EQ(out.status.limits_hit & (hal::kLimitHeadPan | hal::kLimitHeadTilt), 0U);
+  EXPECT_EQ(out.status.limits_hit & (io::kLimitHeadPan | io::kLimitHeadTilt), 0U);
 }
 
 TEST(Head, CommandRampsUnderTheHeadVelocityLimit) {
@@ -44,7 +44,7 @@ TEST(Head, FilterFollowsTheFirstOrderLaw) {
   // which differs from slerp by O(angle^3) per tick.
   Loop<double> loop;
   loop.run(300);
-  const double alpha = math::low_pass_alpha(robots::kTiagoParams.head_filter_cutoff_hz, 0.002);
+  const double alpha = math::low_pass_alpha(profiles::kTiagoParams.head_filter_cutoff_hz, 0.002);
   const double yaw = 5.0 * kDeg;
   set_head_yaw(loop.in, yaw);
   for (int k = 1; k <= 200; ++k) {
@@ -60,7 +60,7 @@ TEST(Head, PanClampsAtItsLimitAndRaisesTheFlag) {
   set_head_yaw(loop.in, 100.0 * kDeg);
   const auto out = loop.run(600);
   EXPECT_DOUBLE_EQ(out.command.head_pan_tilt_rad[0], robots::kTiagoSpec.head.pan_upper_rad);
-  EXPECT_NE(out.status.limits_hit & hal::kLimitHeadPan, 0U);
+  EXPECT_NE(out.status.limits_hit & io::kLimitHeadPan, 0U);
 }
 
 TEST(Head, TiltClampsWhenLookingFarDown) {
@@ -70,7 +70,7 @@ TEST(Head, TiltClampsWhenLookingFarDown) {
   loop.in.head.pose.orientation_wxyz = {std::cos(a / 2), std::sin(a / 2), 0.0, 0.0};
   const auto out = loop.run(600);
   EXPECT_DOUBLE_EQ(out.command.head_pan_tilt_rad[1], robots::kTiagoSpec.head.tilt_upper_rad);
-  EXPECT_NE(out.status.limits_hit & hal::kLimitHeadTilt, 0U);
+  EXPECT_NE(out.status.limits_hit & io::kLimitHeadTilt, 0U);
 }
 
 TEST(Head, InvalidHeadsetHoldsTheHeadAndRaisesTheFlag) {
@@ -81,13 +81,13 @@ TEST(Head, InvalidHeadsetHoldsTheHeadAndRaisesTheFlag) {
   for (int k = 0; k < 10; ++k) {
     const auto out = loop.tick();
     EXPECT_EQ(out.command.head_pan_tilt_rad, settled.command.head_pan_tilt_rad);
-    EXPECT_NE(out.status.input_flags & hal::kInputInvalidHead, 0U);
+    EXPECT_NE(out.status.input_flags & io::kInputInvalidHead, 0U);
   }
   loop.in.head.pose.orientation_wxyz = {0.5, 0.5, 0.5, 0.5};
   loop.in.head.pose.orientation_wxyz[0] = 0.9;  // non-unit
   const auto out = loop.tick();
   EXPECT_EQ(out.command.head_pan_tilt_rad, settled.command.head_pan_tilt_rad);
-  EXPECT_NE(out.status.input_flags & hal::kInputInvalidHead, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputInvalidHead, 0U);
 }
 
 TEST(Head, UntrackedHeadsetHolds) {
@@ -97,7 +97,7 @@ TEST(Head, UntrackedHeadsetHolds) {
   set_head_yaw(loop.in, 20.0 * kDeg);
   const auto out = loop.run(5);
   EXPECT_EQ(out.command.head_pan_tilt_rad, settled.command.head_pan_tilt_rad);
-  EXPECT_NE(out.status.input_flags & hal::kInputTrackingLostHead, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputTrackingLostHead, 0U);
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ TEST(InputMapping, NonUnitOrNonFiniteQuaternionIsInvalid) {
 
 TEST(InputMapping, QuestGripHasThresholdAndHysteresis) {
   InputMapper<double> mapper(ControlParams{});
-  hal::OperatorInput<double> in{};
-  in.device = hal::InputDevice::kQuest3;
+  io::OperatorInput<double> in{};
+  in.device = io::InputDevice::kQuest3;
   const std::array<double, 7> grip{0.5, 0.61, 0.5, 0.41, 0.39, 0.59, 0.61};
   const std::array<bool, 7> want{false, true, true, true, false, false, true};
   for (std::size_t k = 0; k < grip.size(); ++k) {
@@ -59,8 +59,8 @@ TEST(InputMapping, QuestGripHasThresholdAndHysteresis) {
 
 TEST(InputMapping, QuestStickPressNeedsNoClick) {
   InputMapper<double> mapper(ControlParams{});
-  hal::OperatorInput<double> in{};
-  in.device = hal::InputDevice::kQuest3;
+  io::OperatorInput<double> in{};
+  in.device = io::InputDevice::kQuest3;
   in.hands[1].pad = {0.0, 0.7};
   EXPECT_TRUE(mapper.step(in).hands[1].pad_pressed);
   in.hands[1].pad = {0.0, 0.5};  // inside the hysteresis band: still pressed
@@ -71,7 +71,7 @@ TEST(InputMapping, QuestStickPressNeedsNoClick) {
 
 TEST(InputMapping, VivePadPressIsTheClick) {
   InputMapper<double> mapper(ControlParams{});
-  hal::OperatorInput<double> in{};
+  io::OperatorInput<double> in{};
   in.hands[1].pad = {0.0, 0.9};
   EXPECT_FALSE(mapper.step(in).hands[1].pad_pressed);
   EXPECT_FALSE(mapper.step(in).hands[0].pad_drives);
@@ -84,7 +84,7 @@ TEST(InputMapping, VivePadPressIsTheClick) {
 
 TEST(InputMapping, InvalidButtonValueKeepsPreviousState) {
   InputMapper<double> mapper(ControlParams{});
-  hal::OperatorInput<double> in{};
+  io::OperatorInput<double> in{};
   in.hands[0].grip = 1.0;
   EXPECT_TRUE(mapper.step(in).hands[0].grip);
   in.hands[0].grip = std::numeric_limits<double>::quiet_NaN();

@@ -111,17 +111,17 @@ TEST(NoHeap, HundredThousandTicksOfCoreAllocateNothing) {
   g_counting = false;
   std::free(probe);
   ASSERT_EQ(g_allocations.load(), 1);
-  EXPECT_EQ((allocations_in_ticks<double, robots::TiagoProfile>(100000)), 0);
-  EXPECT_EQ((allocations_in_ticks<float, robots::TiagoProfile>(100000)), 0);
+  EXPECT_EQ((allocations_in_ticks<double, profiles::TiagoProfile>(100000)), 0);
+  EXPECT_EQ((allocations_in_ticks<float, profiles::TiagoProfile>(100000)), 0);
 #endif
   RecordProperty("sizeof_Core_tiago_double",
-                 static_cast<int>(sizeof(Core<double, robots::TiagoProfile>)));
+                 static_cast<int>(sizeof(Core<double, profiles::TiagoProfile>)));
   RecordProperty("sizeof_Core_tiago_float",
-                 static_cast<int>(sizeof(Core<float, robots::TiagoProfile>)));
+                 static_cast<int>(sizeof(Core<float, profiles::TiagoProfile>)));
   std::printf("sizeof(Core<double, TiagoProfile>) = %zu bytes\n",
-              sizeof(Core<double, robots::TiagoProfile>));
+              sizeof(Core<double, profiles::TiagoProfile>));
   std::printf("sizeof(Core<float, TiagoProfile>) = %zu bytes\n",
-              sizeof(Core<float, robots::TiagoProfile>));
+              sizeof(Core<float, profiles::TiagoProfile>));
 }
 
 }  // namespace

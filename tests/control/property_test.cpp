@@ -17,7 +17,7 @@ class Fuzzer {
  public:
   explicit Fuzzer(unsigned seed) : rng_(seed) {}
 
-  void perturb(hal::OperatorInput<double>& in) {
+  void perturb(io::OperatorInput<double>& in) {
     if (chance(0.98)) ++in.sequence;  // 2% of ticks repeat the sample; runs of them happen
     if (chance(0.001)) freeze_ = static_cast<int>(uniform(0, 120));
     if (freeze_ > 0) {
@@ -25,8 +25,8 @@ class Fuzzer {
       --in.sequence;
     }
     if (chance(0.001)) {
-      in.device = in.device == hal::InputDevice::kQuest3 ? hal::InputDevice::kViveWand
-                                                         : hal::InputDevice::kQuest3;
+      in.device = in.device == io::InputDevice::kQuest3 ? io::InputDevice::kViveWand
+                                                        : io::InputDevice::kQuest3;
     }
     pose(in.head);
     for (auto& h : in.hands) {
@@ -56,7 +56,7 @@ class Fuzzer {
                          -std::numeric_limits<double>::infinity()};
     return v[std::uniform_int_distribution<int>(0, 2)(rng_)];
   }
-  void pose(hal::TrackedPose<double>& t) {
+  void pose(io::TrackedPose<double>& t) {
     auto& p = t.pose.position_m;
     auto& q = t.pose.orientation_wxyz;
     for (auto& c : p) c += uniform(-0.002, 0.002);
@@ -86,10 +86,10 @@ long violations_in(long ticks, unsigned seed) {
   Loop<double, Profile> loop(Profile::kSpec.torso.has_lift ? 0.1 : 0.0);
   Fuzzer fuzz(seed);
   const robots::RobotSpec& spec = Profile::kSpec;
-  const auto& p = Profile::kParams;
+  const auto& p = Profile::kDefaultParams;
   const double dt = 1.0 / p.tick_rate_hz;
   const double eps = 1e-12;
-  hal::Command<double> prev = loop.tick().command;
+  io::Command<double> prev = loop.tick().command;
   long violations = 0;
   for (long k = 0; k < ticks && violations < 10; ++k) {
     fuzz.perturb(loop.in);
@@ -103,7 +103,7 @@ long violations_in(long ticks, unsigned seed) {
           (k % 5 == 0) ? std::numeric_limits<double>::quiet_NaN() : 0.0174;
     }
     --loop.in.sequence;  // Loop::tick adds one
-    const hal::Command<double> c = loop.tick().command;
+    const io::Command<double> c = loop.tick().command;
     bool ok = true;
     for (std::size_t i = 0; i < 2; ++i) {
       const auto& chain = loop.core.arm(i).ik().chain();
@@ -148,14 +148,14 @@ long violations_in(long ticks, unsigned seed) {
 
 TEST(Property, RandomAndInvalidInputNeverGivesACommandOutsideTheLimits) {
   const long ticks = testing::scaled(1000000);
-  EXPECT_EQ(violations_in<robots::TiagoProfile>(ticks, 20251213), 0);
+  EXPECT_EQ(violations_in<profiles::TiagoProfile>(ticks, 20251213), 0);
   RecordProperty("ticks", static_cast<int>(ticks));
 }
 
 TEST(Property, OtherProfilesStayInsideTheirLimits) {
   const long ticks = testing::scaled(100000);
-  EXPECT_EQ(violations_in<robots::G1Profile>(ticks, 7), 0);
-  EXPECT_EQ(violations_in<robots::SrsProfile>(ticks, 11), 0);
+  EXPECT_EQ(violations_in<profiles::G1Profile>(ticks, 7), 0);
+  EXPECT_EQ(violations_in<profiles::SrsProfile>(ticks, 11), 0);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ constexpr std::size_t kR = robots::kRight;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool all_finite(const hal::Command<double>& c) {
+bool all_finite(const io::Command<double>& c) {
   bool ok = std::isfinite(c.head_pan_tilt_rad[0]) && std::isfinite(c.head_pan_tilt_rad[1]) &&
             std::isfinite(c.torso_lift_m) && std::isfinite(c.base.vx_mps) &&
             std::isfinite(c.base.vy_mps) && std::isfinite(c.base.wz_radps);
@@ -34,14 +34,14 @@ TEST(Safety, StaleInputStopsTheBaseWithinOneTickOfTheTimeout) {
   for (int k = 1; k <= 50; ++k) {
     const auto out = loop.tick_stale();
     ASSERT_EQ(out.command.base.vx_mps, 0.25) << "stale tick " << k;
-    ASSERT_EQ(out.status.input_flags & hal::kInputLost, 0U);
+    ASSERT_EQ(out.status.input_flags & io::kInputLost, 0U);
   }
   // ...and on the next one (102 ms) the base stops; arms, head and torso hold.
   const auto out = loop.tick_stale();
   EXPECT_EQ(out.command.base.vx_mps, 0.0);
   EXPECT_EQ(out.command.base.vy_mps, 0.0);
   EXPECT_EQ(out.command.base.wz_radps, 0.0);
-  EXPECT_NE(out.status.input_flags & hal::kInputLost, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputLost, 0U);
   EXPECT_EQ(out.command.arm_q_rad, last_fresh.command.arm_q_rad);
   EXPECT_EQ(out.command.torso_lift_m, last_fresh.command.torso_lift_m);
   EXPECT_FALSE(out.status.arms[kR].engaged);
@@ -50,7 +50,7 @@ TEST(Safety, StaleInputStopsTheBaseWithinOneTickOfTheTimeout) {
   }
   // The link comes back: flag clears, the base ramps again, the arm needs re-engaging.
   const auto back = loop.tick();
-  EXPECT_EQ(back.status.input_flags & hal::kInputLost, 0U);
+  EXPECT_EQ(back.status.input_flags & io::kInputLost, 0U);
   EXPECT_NEAR(back.command.base.vx_mps, 0.001, 1e-15);
   EXPECT_FALSE(back.status.arms[kR].engaged);
 }
@@ -73,8 +73,8 @@ TEST(Safety, InvalidHandPoseHoldsThatArmAndRaisesItsFlag) {
     const auto out = loop.tick();
     EXPECT_TRUE(all_finite(out.command)) << "field " << field;
     EXPECT_EQ(out.command.arm_q_rad[kL], held.arm_q_rad[kL]) << "field " << field;
-    EXPECT_NE(out.status.input_flags & hal::kInputInvalidLeft, 0U) << "field " << field;
-    EXPECT_EQ(out.status.input_flags & hal::kInputInvalidRight, 0U) << "field " << field;
+    EXPECT_NE(out.status.input_flags & io::kInputInvalidLeft, 0U) << "field " << field;
+    EXPECT_EQ(out.status.input_flags & io::kInputInvalidRight, 0U) << "field " << field;
     EXPECT_FALSE(out.status.arms[kL].engaged);
     EXPECT_TRUE(out.status.arms[kR].engaged);  // the other arm carries on
   }
@@ -91,7 +91,7 @@ TEST(Safety, InvalidPadValueHoldsTheBaseThenStopsItAfterTheTimeout) {
     const auto out = loop.tick();
     ASSERT_EQ(out.command.base.vx_mps, v);
     ASSERT_EQ(out.command.torso_lift_m, lift);
-    ASSERT_NE(out.status.input_flags & hal::kInputInvalidPads, 0U);
+    ASSERT_NE(out.status.input_flags & io::kInputInvalidPads, 0U);
   }
   EXPECT_EQ(loop.tick().command.base.vx_mps, 0.0);
 }
@@ -107,7 +107,7 @@ TEST(Safety, InvalidTriggerOrGripKeepsTheButtonState) {
   const auto out = loop.run(5);
   EXPECT_TRUE(out.command.gripper_closed[kR]);
   EXPECT_TRUE(out.status.arms[kR].engaged);
-  EXPECT_NE(out.status.input_flags & hal::kInputInvalidPads, 0U);
+  EXPECT_NE(out.status.input_flags & io::kInputInvalidPads, 0U);
 }
 
 TEST(Safety, StartingNeverMovesAnything) {
@@ -135,7 +135,7 @@ TEST(Status, MiniMapWithoutAScanSaysSo_NotClearAndNotZeroMetres) {
   Loop<double> loop(0.0);
   ASSERT_EQ(loop.state.scan.count, 0);
   auto out = loop.tick();
-  EXPECT_EQ(out.status.minimap.proximity, hal::Proximity::kNoScan);
+  EXPECT_EQ(out.status.minimap.proximity, io::Proximity::kNoScan);
   EXPECT_EQ(out.status.minimap.min_distance_m, -1.0);
   EXPECT_EQ(out.record.min_obstacle_m, -1.0);
   EXPECT_EQ(out.status.minimap.count, 0);
@@ -144,7 +144,7 @@ TEST(Status, MiniMapWithoutAScanSaysSo_NotClearAndNotZeroMetres) {
   loop.state.scan.range_max_m = 0.0;
   loop.state.scan.sequence = 1;
   out = loop.tick();
-  EXPECT_EQ(out.status.minimap.proximity, hal::Proximity::kNoScan);
+  EXPECT_EQ(out.status.minimap.proximity, io::Proximity::kNoScan);
 }
 
 TEST(Status, MiniMapKeepsTheNearestReturnPerSectorAndTurnsRedUnderTenCentimetres) {
@@ -170,11 +170,11 @@ TEST(Status, MiniMapKeepsTheNearestReturnPerSectorAndTurnsRedUnderTenCentimetres
   EXPECT_NEAR(mm.points_m[1][1], 2.0 * std::sin(a92), 1e-12);
   const double r_fp = robots::kTiagoSpec.base.footprint_radius_m;
   EXPECT_NEAR(mm.min_distance_m, 1.2 - r_fp, 1e-15);
-  EXPECT_EQ(mm.proximity, hal::Proximity::kClear);
+  EXPECT_EQ(mm.proximity, io::Proximity::kClear);
   scan.ranges_m[90] = r_fp + 0.09;  // behind, 9 cm from the footprint
   scan.sequence = 2;
   out = loop.tick();
-  EXPECT_EQ(out.status.minimap.proximity, hal::Proximity::kRed);
+  EXPECT_EQ(out.status.minimap.proximity, io::Proximity::kRed);
   EXPECT_NEAR(out.record.min_obstacle_m, 0.09, 1e-12);
 }
 

@@ -12,16 +12,11 @@ constexpr std::size_t kR = robots::kRight;
 constexpr double kDt = 0.002;
 
 /// TIAGo with the torso press repeating every 0.2 s while held.
-struct TiagoRepeatProfile {
-  static constexpr const robots::RobotSpec& kSpec = robots::kTiagoSpec;
-  static constexpr ControlParams kParams = [] {
-    ControlParams p = robots::kTiagoParams;
-    p.torso_repeat_interval_s = 0.2;
-    return p;
-  }();
-  template <class S>
-  using ArmIk = robots::TiagoProfile::ArmIk<S>;
-};
+const ControlParams kRepeat = [] {
+  ControlParams p = profiles::kTiagoParams;
+  p.torso_repeat_interval_s = 0.2;
+  return p;
+}();
 
 template <class L>
 void press_right(L& loop, double x, double y) {
@@ -69,7 +64,7 @@ TEST(Torso, HoldingAPressDoesNotRepeat) {
 }
 
 TEST(Torso, HoldingRepeatsAtTheIntervalWhenRepeatIsOn) {
-  Loop<double, TiagoRepeatProfile> loop(0.0);
+  Loop<double> loop(kRepeat);
   loop.right_pad(0.0, 0.9, true);
   loop.tick();
   EXPECT_EQ(loop.core.torso_target_m(), 0.05);
@@ -86,7 +81,7 @@ TEST(Torso, ClampsAtItsLimits) {
   loop.right_pad(0.0, -0.9, true);
   const auto out = loop.tick();
   EXPECT_EQ(loop.core.torso_target_m(), 0.0);
-  EXPECT_NE(out.status.limits_hit & hal::kLimitTorso, 0U);
+  EXPECT_NE(out.status.limits_hit & io::kLimitTorso, 0U);
   loop.right_pad(0.0, 0.0, false);
   loop.tick();
   for (int k = 0; k < 9; ++k) press_right(loop, 0.0, 0.9);

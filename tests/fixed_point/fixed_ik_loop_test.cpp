@@ -94,7 +94,7 @@ struct Lockstep {
 template <class Profile>
 Lockstep lockstep() {
   using S = Q;
-  static control::Core<double, robots::TiagoProfile> core_d;
+  static control::Core<double, profiles::TiagoProfile> core_d;
   static control::Core<S, Profile> core_q;
   static auto hal_d = targets::make_trace_hal<double>();
   static auto hal_q = targets::make_trace_hal<S>();
@@ -142,7 +142,7 @@ Lockstep lockstep() {
 }
 
 TEST(FixedLoop, CoreInQ16_TracksCoreInDouble_OnTheTargetTrace) {
-  const Lockstep r = lockstep<robots::TiagoProfile>();
+  const Lockstep r = lockstep<profiles::TiagoProfile>();
   // The two loops see the same operator (scripted in each scalar) and differ by the format's
   // rounding, amplified where the joint rate limit is active or the solver's discrete choices
   // (branch, out-of-reach answer) differ. Only the median is asserted: the tail belongs to
@@ -162,7 +162,7 @@ TEST(FixedLoop, McuProfileInQ16_TracksTheFullLoopInDouble_OnTheTargetTrace) {
   // part ways by design and are only recorded: out of reach the bounded DLS settles on
   // another nearest pose (about 5 cm apart), and the 3 m/s swing leaves the left arm
   // elsewhere when its clutch re-engages (relative control keeps that offset).
-  const Lockstep r = lockstep<robots::TiagoMcuProfile>();
+  const Lockstep r = lockstep<profiles::TiagoMcuProfile>();
   EXPECT_EQ(r.grip_mismatch, 0);
   EXPECT_LE(quantile(r.tool, 0.5), 3e-3);
   EXPECT_LE(r.head, 1e-2);

@@ -54,7 +54,7 @@ class Peer {
   }
 
   void send_input(std::uint32_t sequence, std::uint16_t to_port, float grip = 0.5F) const {
-    OperatorInput<float> in;
+    io::OperatorInput<float> in;
     in.sequence = sequence;
     in.hands[0].grip = grip;
     std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
@@ -116,7 +116,7 @@ TEST(UdpOperatorLink, Open_Errors) {
   taken.bind_port = first.local_port();
   EXPECT_EQ(link.open(taken), LinkStatus::kBindError);
   EXPECT_FALSE(link.is_open());
-  EXPECT_EQ(link.send_status(Status<double>{}), LinkStatus::kNotOpen);
+  EXPECT_EQ(link.send_status(io::Status<double>{}), LinkStatus::kNotOpen);
 }
 
 TEST(UdpOperatorLink, ValidPacket_BecomesLatestInput) {
@@ -128,7 +128,7 @@ TEST(UdpOperatorLink, ValidPacket_BecomesLatestInput) {
   ASSERT_TRUE(link.has_input());
   EXPECT_EQ(link.latest().sequence, 42U);
   EXPECT_EQ(link.latest().hands[0].grip, 0.75);
-  OperatorInput<double> in;
+  io::OperatorInput<double> in;
   link.read_input(in);  // nothing new: the same sample again
   EXPECT_EQ(in.sequence, 42U);
   EXPECT_EQ(link.counters().accepted, 1U);
@@ -141,7 +141,7 @@ TEST(UdpOperatorLink, MalformedPackets_CountedByReason_LatestKept) {
   const std::uint16_t port = link.local_port();
   vr.send_input(1, port);
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
-  OperatorInput<float> in;
+  io::OperatorInput<float> in;
   in.sequence = 2;
   ASSERT_EQ(protocol::encode(in, std::span<std::uint8_t>(b)).status, protocol::ProtocolStatus::kOk);
   auto corrupt = b;
@@ -182,7 +182,7 @@ TEST(UdpOperatorLink, StaleAndDuplicate_Dropped_NewestWins) {
 TEST(UdpOperatorLink, Status_RepliedToInputSender) {
   UdpOperatorLink<double> link;
   ASSERT_EQ(link.open(loopback_config()), LinkStatus::kOk);
-  Status<double> s;
+  io::Status<double> s;
   s.tick = 99;
   s.torso_fraction = 0.5;
   EXPECT_EQ(link.send_status(s), LinkStatus::kNoDestination);
@@ -208,7 +208,7 @@ TEST(UdpOperatorLink, Status_ToConfiguredAddress_AndEncodeError) {
   c.status_port = gui.port();
   UdpOperatorLink<double> link;
   ASSERT_EQ(link.open(c), LinkStatus::kOk);
-  Status<double> s;
+  io::Status<double> s;
   s.tick = 7;
   link.publish_status(s);
   std::array<std::uint8_t, 2048> rx{};

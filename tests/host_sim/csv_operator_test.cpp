@@ -109,7 +109,7 @@ TEST(CsvOperator, HoldsEachRowAndStreamsAtRigRate_WhenPlayed) {
   CsvLoad l = parse_operator_csv(csv({{0.0, 0.0, 0.0}, {0.5, 1.0, 0.0}}), "rec.csv");
   ASSERT_TRUE(l.ok());
   CsvOperator op(std::move(l.rows), 90.0);
-  hal::OperatorInput<double> in{};
+  io::OperatorInput<double> in{};
   Observation obs;
   std::uint32_t samples = 0;
   std::uint32_t last_seq = 0;

@@ -28,8 +28,8 @@ Vec3 home_gripper() {
   return p.gripper_pose(kR).translation;
 }
 
-hal::Command<double> hold(const RobotPlant& p, bool right_closed) {
-  hal::Command<double> c{};
+io::Command<double> hold(const RobotPlant& p, bool right_closed) {
+  io::Command<double> c{};
   c.arm_q_rad = p.state().arm_q_rad;
   c.torso_lift_m = p.torso_lift_m();
   c.gripper_closed[kR] = right_closed;
@@ -40,7 +40,7 @@ hal::Command<double> hold(const RobotPlant& p, bool right_closed) {
 /// clear of the base's footprint (0.3 m around the origin), or Box2D pushes the base away.
 struct Bench {
   explicit Bench(const SceneLayout& l) : plant(robots::kTiagoSpec, l, LidarConfig{}), objects(l) {}
-  void tick(const hal::Command<double>& c) {
+  void tick(const io::Command<double>& c) {
     t += kDt;
     plant.step(c, kDt, t);
     objects.update(plant, c, kDt);
@@ -153,7 +153,7 @@ TEST(Objects, KnockedOver_WhenEmptyGripperSweepsThroughFast) {
   l.furniture.push_back(build::table("table", g.x(), g.y(), 0.1, 0.1, g.z() - 0.1));
   l.objects.push_back(build::item("vase", g.x(), g.y(), g.z() - 0.1, 0.25, 0.3));
   Bench b(l);
-  hal::Command<double> c = hold(b.plant, false);
+  io::Command<double> c = hold(b.plant, false);
   c.arm_q_rad[kR][0] += 1.0;  // shoulder swing: the hand sweeps at ~1 m/s
   for (int i = 0; i < 50; ++i) {
     b.tick(c);
@@ -169,7 +169,7 @@ TEST(Objects, NotKnocked_WhenEmptyGripperMovesSlowly) {
   l.furniture.push_back(build::table("table", g.x(), g.y(), 0.1, 0.1, g.z() - 0.1));
   l.objects.push_back(build::item("vase", g.x(), g.y(), g.z() - 0.1, 0.25, 0.3));
   Bench b(l);
-  hal::Command<double> c = hold(b.plant, false);
+  io::Command<double> c = hold(b.plant, false);
   for (int i = 0; i < 250; ++i) {
     c.arm_q_rad[kR][0] += 0.0004;  // 0.2 rad/s at the shoulder: a slow push
     b.tick(c);
@@ -206,7 +206,7 @@ PourRun pour(const std::optional<Vec3>& mug_rim_centre, double seconds) {
   q[1] += 1.5;  // tips the bottle ~1.5 rad (> 1.4 rad threshold)
   b.plant.set_arm_q(kR, q);
   const int ticks = static_cast<int>(seconds / kDt);
-  hal::Command<double> c = hold(b.plant, true);
+  io::Command<double> c = hold(b.plant, true);
   for (int i = 0; i < ticks; ++i) {
     b.tick(c);
   }
@@ -250,7 +250,7 @@ TEST(Objects, TwoHandedBasketStays_WhenOnlyOneHandHolds) {
   Bench b(l);
   b.tick(hold(b.plant, true));  // right hand only
   EXPECT_EQ(b.objects.find("basket")->where, Where::kResting);
-  hal::Command<double> both = hold(b.plant, true);
+  io::Command<double> both = hold(b.plant, true);
   both.gripper_closed[robots::kLeft] = true;
   b.tick(both);
   EXPECT_EQ(b.objects.find("basket")->where, Where::kHeld);

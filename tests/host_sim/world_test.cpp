@@ -22,7 +22,7 @@ SceneLayout test_room() {
   return l;
 }
 
-double ray(const hal::RangeScan<double>& s, double angle_rad) {
+double ray(const io::RangeScan<double>& s, double angle_rad) {
   const double k = (angle_rad - s.angle_min_rad) / s.angle_increment_rad;
   return s.ranges_m[static_cast<std::size_t>(std::lround(k)) % s.count];
 }
@@ -30,7 +30,7 @@ double ray(const hal::RangeScan<double>& s, double angle_rad) {
 TEST(Lidar, RangesMatchAnalyticDistances_WhenBaseAtOrigin) {
   // GIVEN the base at the origin facing +x in the test room
   PhysicsWorld world(test_room(), BaseDriveLimits{});
-  hal::RangeScan<double> scan{};
+  io::RangeScan<double> scan{};
   // WHEN one scan is cast
   cast_scan(world, LidarConfig{}, scan);
   // THEN walls and the box are where geometry says (Box2D works in float: 1 mm)
@@ -49,7 +49,7 @@ TEST(Lidar, RangesMatchAnalyticDistances_WhenBaseAtOrigin) {
 TEST(Lidar, RangesRotateWithBase_WhenBaseTurned) {
   PhysicsWorld world(test_room(), BaseDriveLimits{});
   world.set_base_pose(0.0, 0.0, M_PI / 2.0);
-  hal::RangeScan<double> scan{};
+  io::RangeScan<double> scan{};
   cast_scan(world, LidarConfig{}, scan);
   // Base +x now points north: the north wall (y = 1.5) is at angle 0 in the base frame.
   EXPECT_NEAR(ray(scan, 0.0), 1.5, 1e-3);
@@ -60,7 +60,7 @@ TEST(Lidar, NoReturnGivesRangeMax_WhenNothingInRange) {
   PhysicsWorld world(test_room(), BaseDriveLimits{});
   LidarConfig cfg;
   cfg.range_max_m = 1.0;
-  hal::RangeScan<double> scan{};
+  io::RangeScan<double> scan{};
   cast_scan(world, cfg, scan);
   EXPECT_DOUBLE_EQ(ray(scan, -M_PI), 1.0);  // the west wall is 2 m away
 }
@@ -116,7 +116,7 @@ TEST(PhysicsWorld, VelocityRampsUnderAccelerationLimit_WhenStepCommanded) {
 TEST(RobotPlant, JointsFollowUnderVelocityLimit_WhenCommandJumps) {
   SceneLayout l = test_room();
   RobotPlant plant(robots::kTiagoSpec, l, LidarConfig{});
-  hal::Command<double> cmd{};
+  io::Command<double> cmd{};
   cmd.arm_q_rad = plant.state().arm_q_rad;
   cmd.torso_lift_m = plant.torso_lift_m();
   const double q0 = plant.arm_q(robots::kRight)[3];
@@ -129,7 +129,7 @@ TEST(RobotPlant, JointsFollowUnderVelocityLimit_WhenCommandJumps) {
 TEST(RobotPlant, GripperRisesWithTorso_WhenLiftCommanded) {
   RobotPlant plant(robots::kTiagoSpec, test_room(), LidarConfig{});
   const double z0 = plant.gripper_pose(robots::kLeft).translation.z();
-  hal::Command<double> cmd{};
+  io::Command<double> cmd{};
   cmd.arm_q_rad = plant.state().arm_q_rad;
   cmd.torso_lift_m = 0.35;
   for (int i = 0; i < 3000; ++i) {  // 6 s at 0.07 m/s is enough for 0.35 m

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "firmware/control/activity.hpp"
 #include "firmware/math/fixed_math.hpp"
-#include "firmware/measures/activity.hpp"
 #include "firmware/measures/measures.hpp"
 
 namespace teleop::measures {
@@ -14,23 +14,23 @@ namespace {
 using Q = math::Q16_16;
 
 TEST(MeasuresFixedPoint, ActivityFlags_MatchDoubleDefinitions) {
-  const auto t = make_activity_thresholds(ActivityParams<Q>{}, Q(0.002));
-  hal::Command<Q> prev;
-  hal::Command<Q> cur;
+  const auto t = control::make_activity_thresholds(control::ActivityParams<Q>{}, Q(0.002));
+  io::Command<Q> prev;
+  io::Command<Q> cur;
   cur.head_pan_tilt_rad[1] = Q(0.001);  // 0.5 rad/s at 500 Hz
   cur.arm_q_rad[0][4] = Q(0.01);
   cur.base.vx_mps = Q(0.1);
-  EXPECT_EQ(active_flags(prev, cur, {true, false}, Q(0), t),
-            hal::kActiveHead | hal::kActiveLeftArm | hal::kActiveBase);
-  EXPECT_EQ(active_flags(cur, cur, {true, false}, Q(0), t), hal::kActiveBase);
+  EXPECT_EQ(control::active_flags(prev, cur, {true, false}, Q(0), t),
+            io::kActiveHead | io::kActiveLeftArm | io::kActiveBase);
+  EXPECT_EQ(control::active_flags(cur, cur, {true, false}, Q(0), t), io::kActiveBase);
 }
 
 TEST(MeasuresFixedPoint, Accumulator_CountsLikeDouble) {
   MeasuresAccumulator<Q> acc(Q(0.01));
-  hal::TickRecord<Q> r;
+  io::TickRecord<Q> r;
   r.min_obstacle_m = Q(0.05);
   r.hand_speed_mps = {Q(0.25), Q(0.75)};
-  r.active = hal::kActiveHead | hal::kActiveRightArm;
+  r.active = io::kActiveHead | io::kActiveRightArm;
   for (int i = 0; i < 100; ++i) {
     acc.add(r);
   }

@@ -10,12 +10,12 @@
 #include <set>
 #include <string_view>
 
-#include "firmware/measures/activity.hpp"
+#include "firmware/control/activity.hpp"
 
 namespace teleop::measures {
 namespace {
 
-using Rec = hal::TickRecord<double>;
+using Rec = io::TickRecord<double>;
 constexpr double kPeriodS = 0.01;  // 100 Hz: round numbers of seconds
 
 /// A record with the given active bits, far from obstacles, nothing else raised.
@@ -34,11 +34,11 @@ Measures run(std::initializer_list<Rec> records) {
   return acc.result();
 }
 
-constexpr std::uint32_t kHead = hal::kActiveHead;
-constexpr std::uint32_t kTorso = hal::kActiveTorso;
-constexpr std::uint32_t kLeft = hal::kActiveLeftArm;
-constexpr std::uint32_t kRight = hal::kActiveRightArm;
-constexpr std::uint32_t kBase = hal::kActiveBase;
+constexpr std::uint32_t kHead = io::kActiveHead;
+constexpr std::uint32_t kTorso = io::kActiveTorso;
+constexpr std::uint32_t kLeft = io::kActiveLeftArm;
+constexpr std::uint32_t kRight = io::kActiveRightArm;
+constexpr std::uint32_t kBase = io::kActiveBase;
 constexpr std::uint32_t kAll = kHead | kTorso | kLeft | kRight | kBase;
 
 TEST(Measures, AllZero_WhenEmpty) {
@@ -127,7 +127,7 @@ TEST(Measures, InputSpeed_MeanMaxAndEngagedMean) {
   b.engaged = {true, true};
   Rec lost = rec(0);
   lost.hand_speed_mps = {9.0, 9.0};  // stale values from a dead link: left out
-  lost.input_flags = hal::kInputLost;
+  lost.input_flags = io::kInputLost;
   const Measures m = run({a, b, lost});
   EXPECT_DOUBLE_EQ(m.input_speed_mean_mps, (0.2 + 0.4 + 0.6 + 0.0) / 4.0);
   EXPECT_DOUBLE_EQ(m.input_speed_max_mps, 0.6);
@@ -175,10 +175,10 @@ TEST(Measures, Limits_ArmLengthHeadPanTilt) {
     return r;
   };
   const Measures m =
-      run({lim(hal::kLimitLeftArmExtension),
-           lim(hal::kLimitLeftArmExtension | hal::kLimitRightArmExtension),
-           lim(hal::kLimitRightArmExtension | hal::kLimitHeadPan), lim(hal::kLimitHeadPan),
-           lim(hal::kLimitHeadTilt), lim(hal::kLimitLeftArmReach | hal::kLimitTorso)});
+      run({lim(io::kLimitLeftArmExtension),
+           lim(io::kLimitLeftArmExtension | io::kLimitRightArmExtension),
+           lim(io::kLimitRightArmExtension | io::kLimitHeadPan), lim(io::kLimitHeadPan),
+           lim(io::kLimitHeadTilt), lim(io::kLimitLeftArmReach | io::kLimitTorso)});
   EXPECT_DOUBLE_EQ(m.left_arm_length_limit_s, 0.02);
   EXPECT_DOUBLE_EQ(m.right_arm_length_limit_s, 0.02);
   EXPECT_DOUBLE_EQ(m.arm_length_limit_s, 0.03);
@@ -190,9 +190,9 @@ TEST(Measures, DampingAndInputLost) {
   Rec d = rec(kBase);
   d.damping_active = true;
   Rec l = rec(0);
-  l.input_flags = hal::kInputLost | hal::kInputInvalidHead;
+  l.input_flags = io::kInputLost | io::kInputInvalidHead;
   Rec other = rec(0);
-  other.input_flags = hal::kInputInvalidPads;
+  other.input_flags = io::kInputInvalidPads;
   const Measures m = run({d, d, l, other});
   EXPECT_DOUBLE_EQ(m.damping_s, 0.02);
   EXPECT_DOUBLE_EQ(m.input_lost_s, 0.01);
@@ -216,7 +216,7 @@ TEST(Measures, LongRun_FloatScalar_ExactTimes) {
   const long scale = env != nullptr ? std::atol(env) : 1;
   const std::uint32_t n = static_cast<std::uint32_t>(150000 * (scale > 0 ? scale : 1));
   MeasuresAccumulator<float> acc(0.002F);
-  hal::TickRecord<float> r;
+  io::TickRecord<float> r;
   r.min_obstacle_m = 1.0F;
   r.hand_speed_mps = {0.1F, 0.3F};
   for (std::uint32_t i = 0; i < n; ++i) {
@@ -236,17 +236,17 @@ TEST(Measures, Pipeline_CommandsToActiveFlagsToFigures) {
   // GIVEN 1 s at 100 Hz: head sweeps 0.5 rad/s for ticks 0-29, the base drives at 0.2 m/s
   // for ticks 20-49 (10 ticks of head-base), the right arm (engaged) moves 0.3 rad/s for
   // ticks 40-59 (10 ticks of base-arm), then nothing for ticks 60-99.
-  const auto t = make_activity_thresholds(ActivityParams<double>{}, kPeriodS);
+  const auto t = control::make_activity_thresholds(control::ActivityParams<double>{}, kPeriodS);
   MeasuresAccumulator<double> acc(kPeriodS);
-  hal::Command<double> prev;
+  io::Command<double> prev;
   for (int i = 0; i < 100; ++i) {
-    hal::Command<double> cur = prev;
+    io::Command<double> cur = prev;
     if (i < 30) cur.head_pan_tilt_rad[0] += 0.5 * kPeriodS;
     cur.base.vx_mps = (i >= 20 && i < 50) ? 0.2 : 0.0;
     if (i >= 40 && i < 60) cur.arm_q_rad[1][2] += 0.3 * kPeriodS;
     Rec r = rec(0);
     r.engaged = {false, true};
-    r.active = active_flags(prev, cur, r.engaged, 0.0, t);
+    r.active = control::active_flags(prev, cur, r.engaged, 0.0, t);
     acc.add(r);
     prev = cur;
   }

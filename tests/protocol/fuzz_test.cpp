@@ -38,10 +38,10 @@ class Rng {
   std::mt19937 g_;
 };
 
-hal::OperatorInput<float> random_input(Rng& r) {
-  hal::OperatorInput<float> in;
+io::OperatorInput<float> random_input(Rng& r) {
+  io::OperatorInput<float> in;
   in.sequence = r.word();
-  in.device = r.coin() ? hal::InputDevice::kQuest3 : hal::InputDevice::kViveWand;
+  in.device = r.coin() ? io::InputDevice::kQuest3 : io::InputDevice::kViveWand;
   auto pose = [&r](math::PoseMsg<float>& p) {
     for (float& x : p.position_m) x = r.uniform(-kMaxPositionM, kMaxPositionM);
     for (float& q : p.orientation_wxyz) q = r.uniform(-1.0F, 1.0F);
@@ -80,7 +80,7 @@ TEST(ProtocolFuzz, OperatorInput_RoundTripsAndRejectsCorruption) {
   std::uint32_t round_trips = 0;
   std::uint32_t rejected = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
-    const hal::OperatorInput<float> in = random_input(rng);
+    const io::OperatorInput<float> in = random_input(rng);
     std::array<std::uint8_t, kOperatorInputBytes> b{};
     ASSERT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk) << i;
     const auto ok = decode_operator_input<float>(b);
@@ -118,11 +118,11 @@ TEST(ProtocolFuzz, OperatorInput_RoundTripsAndRejectsCorruption) {
 TEST(ProtocolFuzz, Status_RejectsBitFlips) {
   Rng rng(77U);
   const std::uint32_t n = iterations() / 10;  // 4x longer packets
-  hal::Status<float> s;
+  io::Status<float> s;
   for (std::uint32_t i = 0; i < n; ++i) {
     s.tick = rng.word();
     s.torso_fraction = rng.uniform(0.0F, 1.0F);
-    s.minimap.count = static_cast<std::uint16_t>(rng.below(hal::kMiniMapPoints + 1));
+    s.minimap.count = static_cast<std::uint16_t>(rng.below(io::kMiniMapPoints + 1));
     for (std::size_t k = 0; k < s.minimap.count; ++k) {
       s.minimap.points_m[k] = {rng.uniform(-5.0F, 5.0F), rng.uniform(-5.0F, 5.0F)};
     }

@@ -19,7 +19,7 @@ namespace {
 using Buffer = std::array<std::uint8_t, kOperatorInputBytes>;
 using testing::sample_input;
 
-Buffer encoded(const hal::OperatorInput<double>& in) {
+Buffer encoded(const io::OperatorInput<double>& in) {
   Buffer b{};
   const EncodeResult r = encode(in, std::span<std::uint8_t>(b));
   EXPECT_EQ(r.status, ProtocolStatus::kOk);
@@ -36,7 +36,7 @@ ProtocolStatus decode_status_of(std::span<const std::uint8_t> b) {
   return decode_operator_input<double>(b).status;
 }
 
-void expect_same(const hal::OperatorInput<double>& a, const hal::OperatorInput<double>& b) {
+void expect_same(const io::OperatorInput<double>& a, const io::OperatorInput<double>& b) {
   EXPECT_EQ(a.sequence, b.sequence);
   EXPECT_EQ(a.device, b.device);
   EXPECT_EQ(a.head.tracked, b.head.tracked);
@@ -74,7 +74,7 @@ TEST(OperatorInputPacket, RoundTrip_FloatToDouble) {
 }
 
 TEST(OperatorInputPacket, RoundTrip_DefaultInput) {
-  const hal::OperatorInput<double> in;
+  const io::OperatorInput<double> in;
   const auto r = decode_operator_input<double>(encoded(in));
   ASSERT_EQ(r.status, ProtocolStatus::kOk);
   expect_same(in, r.value);
@@ -113,7 +113,7 @@ TEST(OperatorInputPacket, Encode_TooShortBuffer) {
 TEST(OperatorInputPacket, Encode_RejectsBadValues) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Buffer b{};
-  auto expect_bad = [&](hal::OperatorInput<double> in, const char* what) {
+  auto expect_bad = [&](io::OperatorInput<double> in, const char* what) {
     EXPECT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kBadValue) << what;
   };
   auto in = sample_input<double>();
@@ -135,7 +135,7 @@ TEST(OperatorInputPacket, Encode_RejectsBadValues) {
   in.hands[0].pose.pose.orientation_wxyz[3] = 2.0;
   expect_bad(in, "quaternion component 2");
   in = sample_input<double>();
-  in.device = static_cast<hal::InputDevice>(7);
+  in.device = static_cast<io::InputDevice>(7);
   expect_bad(in, "unknown device");
 }
 

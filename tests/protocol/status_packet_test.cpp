@@ -17,7 +17,7 @@ namespace {
 using Buffer = std::array<std::uint8_t, kStatusBytes>;
 using testing::sample_status;
 
-Buffer encoded(const hal::Status<double>& s) {
+Buffer encoded(const io::Status<double>& s) {
   Buffer b{};
   const EncodeResult r = encode(s, std::span<std::uint8_t>(b));
   EXPECT_EQ(r.status, ProtocolStatus::kOk);
@@ -29,7 +29,7 @@ void recrc(Buffer& b) {
   put_crc(std::span<std::uint8_t>(b), b.size());
 }
 
-void expect_same(const hal::Status<double>& a, const hal::Status<double>& b) {
+void expect_same(const io::Status<double>& a, const io::Status<double>& b) {
   EXPECT_EQ(a.tick, b.tick);
   for (std::size_t s = 0; s < 2; ++s) {
     EXPECT_EQ(a.arms[s].engaged, b.arms[s].engaged) << s;
@@ -61,14 +61,14 @@ TEST(StatusPacket, RoundTrip_Double) {
 
 TEST(StatusPacket, RoundTrip_FullMiniMapAndDefault) {
   auto s = sample_status<double>();
-  s.minimap.count = hal::kMiniMapPoints;
-  for (std::size_t i = 0; i < hal::kMiniMapPoints; ++i) {
+  s.minimap.count = io::kMiniMapPoints;
+  for (std::size_t i = 0; i < io::kMiniMapPoints; ++i) {
     s.minimap.points_m[i] = {0.125 * static_cast<double>(i), -2.0};
   }
   const auto r = decode_status<double>(encoded(s));
   ASSERT_EQ(r.status, ProtocolStatus::kOk);
   expect_same(s, r.value);
-  const hal::Status<double> d;
+  const io::Status<double> d;
   const auto rd = decode_status<double>(encoded(d));
   ASSERT_EQ(rd.status, ProtocolStatus::kOk);
   expect_same(d, rd.value);
@@ -95,7 +95,7 @@ TEST(StatusPacket, Layout_HeaderAndFieldBytes) {
   EXPECT_EQ(b[20], 0x0A);  // right homing + extension warning
   EXPECT_EQ(get_f32(b, 16), 0.625F);
   EXPECT_EQ(get_f32(b, 36), 287.5F);
-  EXPECT_EQ(get_u32(b, 40), hal::kLimitHeadPan | hal::kLimitLeftArmExtension);
+  EXPECT_EQ(get_u32(b, 40), io::kLimitHeadPan | io::kLimitLeftArmExtension);
   EXPECT_EQ(b[48], 0x03);  // damping + time limit
   EXPECT_EQ(b[49], 2);     // red
   EXPECT_EQ(get_u16(b, 50), 5U);
@@ -107,11 +107,11 @@ TEST(StatusPacket, Encode_TooShortAndBadValues) {
   EXPECT_EQ(encode(sample_status<double>(), std::span<std::uint8_t>(small)).status,
             ProtocolStatus::kTooShort);
   Buffer b{};
-  auto expect_bad = [&](const hal::Status<double>& s, const char* what) {
+  auto expect_bad = [&](const io::Status<double>& s, const char* what) {
     EXPECT_EQ(encode(s, std::span<std::uint8_t>(b)).status, ProtocolStatus::kBadValue) << what;
   };
   auto s = sample_status<double>();
-  s.minimap.count = hal::kMiniMapPoints + 1;
+  s.minimap.count = io::kMiniMapPoints + 1;
   expect_bad(s, "count");
   s = sample_status<double>();
   s.torso_fraction = 1.25;
@@ -126,7 +126,7 @@ TEST(StatusPacket, Encode_TooShortAndBadValues) {
   s.minimap.points_m[4][1] = std::numeric_limits<double>::infinity();
   expect_bad(s, "inf point");
   s = sample_status<double>();
-  s.minimap.proximity = static_cast<hal::Proximity>(4);
+  s.minimap.proximity = static_cast<io::Proximity>(4);
   expect_bad(s, "proximity");
 }
 

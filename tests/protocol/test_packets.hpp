@@ -2,16 +2,16 @@
 // Sample messages shared by the protocol tests: every field set to a distinct value that a
 // binary32 holds exactly, so double round trips compare with ==.
 
-#include "hal/operator_input.hpp"
-#include "hal/status.hpp"
+#include "firmware/io/operator_input.hpp"
+#include "firmware/io/status.hpp"
 
 namespace teleop::protocol::testing {
 
 template <class S>
-hal::OperatorInput<S> sample_input() {
-  hal::OperatorInput<S> in;
+io::OperatorInput<S> sample_input() {
+  io::OperatorInput<S> in;
   in.sequence = 0xA1B2C3D4U;
-  in.device = hal::InputDevice::kQuest3;
+  in.device = io::InputDevice::kQuest3;
   in.head.tracked = true;
   in.head.pose.position_m = {S(0.25), S(1.625), S(-0.5)};
   in.head.pose.orientation_wxyz = {S(0.5), S(-0.5), S(0.5), S(0.5)};
@@ -31,8 +31,8 @@ hal::OperatorInput<S> sample_input() {
 }
 
 template <class S>
-hal::Status<S> sample_status() {
-  hal::Status<S> s;
+io::Status<S> sample_status() {
+  io::Status<S> s;
   s.tick = 123456789U;
   s.arms[0] = {true, false, true, false, S(0.625), 2};
   s.arms[1] = {false, true, false, true, S(0.75), 5};
@@ -44,11 +44,11 @@ hal::Status<S> sample_status() {
     s.minimap.points_m[i] = {S(0.5) * S(static_cast<int>(i)), S(-1.25)};
   }
   s.minimap.min_distance_m = S(0.0625);
-  s.minimap.proximity = hal::Proximity::kRed;
+  s.minimap.proximity = io::Proximity::kRed;
   s.has_time_limit = true;
   s.remaining_s = S(287.5);
-  s.limits_hit = hal::kLimitHeadPan | hal::kLimitLeftArmExtension;
-  s.input_flags = hal::kInputInvalidPads;
+  s.limits_hit = io::kLimitHeadPan | io::kLimitLeftArmExtension;
+  s.input_flags = io::kInputInvalidPads;
   return s;
 }
 

@@ -69,8 +69,8 @@ struct TickCost {
 struct TickContext {
   targets::TraceCore<S>& core;
   targets::TraceHal<S>& hal;
-  teleop::hal::OperatorInput<S>& in;
-  teleop::hal::RobotState<S>& state;
+  teleop::io::OperatorInput<S>& in;
+  teleop::io::RobotState<S>& state;
   const bm::SysTickCounter& clock;
 };
 
@@ -97,8 +97,8 @@ int main() {
   // -fno-threadsafe-statics.
   static targets::TraceCore<S> core;
   static targets::TraceHal<S> hal = targets::make_trace_hal<S>();
-  static teleop::hal::OperatorInput<S> in{};
-  static teleop::hal::RobotState<S> state{};
+  static teleop::io::OperatorInput<S> in{};
+  static teleop::io::RobotState<S> state{};
 
   const bm::SysTickCounter clock;
   const std::uint32_t c0 = clock.now();

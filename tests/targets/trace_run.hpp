@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "firmware/control/core.hpp"
-#include "firmware/robots/profiles.hpp"
+#include "firmware/profiles/profiles.hpp"
 #include "hal/loop_driver.hpp"
 #include "hal/scripted_hal.hpp"
 #include "hal/trace_hash.hpp"
@@ -15,7 +15,7 @@
 namespace teleop::targets {
 
 template <class S>
-using TraceCore = control::Core<S, robots::TiagoMcuProfile>;
+using TraceCore = control::Core<S, profiles::TiagoMcuProfile>;
 
 template <class S>
 using TraceHal = hal::ScriptedHal<S, TraceScript<S>, hal::TraceHashSink>;
@@ -23,7 +23,8 @@ using TraceHal = hal::ScriptedHal<S, TraceScript<S>, hal::TraceHashSink>;
 /// A fresh HAL at the trace's initial state.
 template <class S>
 TraceHal<S> make_trace_hal() noexcept {
-  return TraceHal<S>(TraceScript<S>{}, trace_initial_state<S>(), TraceCore<S>::kPeriodS);
+  return TraceHal<S>(TraceScript<S>{}, trace_initial_state<S>(),
+                     1.0 / profiles::TiagoMcuProfile::kDefaultParams.tick_rate_hz);
 }
 
 /// The trace hash of `ticks` ticks (kTraceTicks is the run every target compares).

@@ -7,10 +7,10 @@
 
 #include <cstdint>
 
+#include "firmware/io/operator_input.hpp"
+#include "firmware/io/robot_state.hpp"
 #include "firmware/math/scalar.hpp"
-#include "firmware/robots/profiles.hpp"
-#include "hal/operator_input.hpp"
-#include "hal/robot_state.hpp"
+#include "firmware/profiles/profiles.hpp"
 
 namespace teleop::targets {
 
@@ -24,11 +24,11 @@ inline constexpr std::uint32_t kTraceTicks = 3000;
 inline constexpr std::uint32_t kStressFromTick = 2000;
 
 /// The robot at rest: arms at home, grippers open, head level, torso down, nothing in sight.
-template <class S, class Profile = robots::TiagoProfile>
-hal::RobotState<S> trace_initial_state() noexcept {
-  hal::RobotState<S> st{};
+template <class S, class Profile = profiles::TiagoProfile>
+io::RobotState<S> trace_initial_state() noexcept {
+  io::RobotState<S> st{};
   for (std::size_t i = 0; i < 2; ++i) {
-    for (std::size_t j = 0; j < hal::kArmJoints; ++j) {
+    for (std::size_t j = 0; j < io::kArmJoints; ++j) {
       st.arm_q_rad[i][j] = math::from_double<S>(Profile::kSpec.home_q_rad[i][j]);
     }
     st.gripper_opening_m[i] = math::from_double<S>(Profile::kSpec.gripper.max_opening_m);
@@ -40,10 +40,10 @@ hal::RobotState<S> trace_initial_state() noexcept {
 /// The operator: call as script(tick, in) to fill the sample the rig holds at that tick.
 template <class S>
 struct TraceScript {
-  void operator()(std::uint32_t tick, hal::OperatorInput<S>& in) const noexcept {
+  void operator()(std::uint32_t tick, io::OperatorInput<S>& in) const noexcept {
     using math::from_double;
-    in = hal::OperatorInput<S>{};
-    in.device = hal::InputDevice::kViveWand;
+    in = io::OperatorInput<S>{};
+    in.device = io::InputDevice::kViveWand;
     // A new sample every 500/90 ticks: the core sees fresh and repeated samples.
     in.sequence = 1u + tick * 9u / 50u;
 
@@ -64,7 +64,7 @@ struct TraceScript {
     const S r = from_double<S>(0.1);
     for (std::size_t i = 0; i < 2; ++i) {
       const S side = i == 0 ? from_double<S>(-1.0) : from_double<S>(1.0);
-      hal::ControllerInput<S>& h = in.hands[i];
+      io::ControllerInput<S>& h = in.hands[i];
       h.pose.tracked = true;
       h.pose.pose.position_m = {side * (from_double<S>(0.2) + r * s1),
                                 from_double<S>(1.1) + r * (c1 - S(1)) * from_double<S>(0.5),
@@ -91,7 +91,7 @@ struct TraceScript {
   }
 
   /// The stress segment (see kStressFromTick), k ticks into it.
-  static void stress(std::uint32_t k, hal::OperatorInput<S>& in) noexcept {
+  static void stress(std::uint32_t k, io::OperatorInput<S>& in) noexcept {
     using math::from_double;
     // Right: 3 mm a tick forward (OpenXR -z) for 400 ticks, held, then back.
     const std::uint32_t out = k < 400 ? k : (k < 600 ? 400 : (k < 1000 ? 1000 - k : 0));

@@ -28,7 +28,7 @@ TEST(TargetTrace, HashIsIdentical_WhenRunTwice) {
 }
 
 TEST(TargetTrace, HashChanges_WhenOneCommandBitChanges) {
-  teleop::hal::Command<S> c{};
+  teleop::io::Command<S> c{};
   teleop::hal::TraceHash a;
   a.add(c);
   c.arm_q_rad[1][6] = S::from_raw(1);
@@ -40,7 +40,7 @@ TEST(TargetTrace, HashChanges_WhenOneCommandBitChanges) {
 TEST(TargetTrace, ScriptMovesArmsHeadTorsoAndBase_WhenRun) {
   TraceCore<S> core;
   TraceHal<S> hal = teleop::targets::make_trace_hal<S>();
-  const teleop::hal::RobotState<S> start = hal.state();
+  const teleop::io::RobotState<S> start = hal.state();
   bool engaged = false;
   bool gripper_closed = false;
   for (std::uint32_t t = 0; t < kTraceTicks; ++t) {
@@ -48,7 +48,7 @@ TEST(TargetTrace, ScriptMovesArmsHeadTorsoAndBase_WhenRun) {
     engaged = engaged || (hal.last_record().engaged[0] && hal.last_record().engaged[1]);
     gripper_closed = gripper_closed || hal.last_command().gripper_closed[1];
   }
-  const teleop::hal::RobotState<S>& end = hal.state();
+  const teleop::io::RobotState<S>& end = hal.state();
   EXPECT_TRUE(engaged);
   EXPECT_TRUE(gripper_closed);
   EXPECT_NE(end.arm_q_rad[0], start.arm_q_rad[0]);

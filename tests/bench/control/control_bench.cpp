@@ -1,13 +1,13 @@
 // BM_Tick/<profile>/<scalar>: one full Core tick with both arms engaged and moving, the
 // base driven and the head turning (the scan is static, as between two LiDAR frames).
-// tiago_mcu is robots::TiagoMcuProfile (each tick solves one arm's IK).
+// tiago_mcu is profiles::TiagoMcuProfile (each tick solves one arm's IK).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "firmware/control/core.hpp"
 #include "firmware/math/fixed_point.hpp"
-#include "firmware/robots/profiles.hpp"
+#include "firmware/profiles/profiles.hpp"
 
 namespace {
 
@@ -16,8 +16,8 @@ using namespace teleop;
 template <class S, class Profile>
 void BM_Tick(benchmark::State& bs) {
   control::Core<S, Profile> core;
-  hal::OperatorInput<S> in{};
-  hal::RobotState<S> st{};
+  io::OperatorInput<S> in{};
+  io::RobotState<S> st{};
   for (std::size_t i = 0; i < 2; ++i) {
     for (std::size_t j = 0; j < 7; ++j) {
       st.arm_q_rad[i][j] = math::from_double<S>(Profile::kSpec.home_q_rad[i][j]);
@@ -68,15 +68,15 @@ void BM_Tick(benchmark::State& bs) {
   bs.counters["both_engaged"] = k > 0U ? engaged_ticks / static_cast<double>(k) : 0.0;
 }
 
-BENCHMARK(BM_Tick<double, robots::TiagoProfile>)->Name("BM_Tick/tiago/double");
-BENCHMARK(BM_Tick<float, robots::TiagoProfile>)->Name("BM_Tick/tiago/float");
-BENCHMARK(BM_Tick<math::Q16_16, robots::TiagoProfile>)->Name("BM_Tick/tiago/q16");
+BENCHMARK(BM_Tick<double, profiles::TiagoProfile>)->Name("BM_Tick/tiago/double");
+BENCHMARK(BM_Tick<float, profiles::TiagoProfile>)->Name("BM_Tick/tiago/float");
+BENCHMARK(BM_Tick<math::Q16_16, profiles::TiagoProfile>)->Name("BM_Tick/tiago/q16");
 // The microcontroller schedule (arms taking turns, 4 work units per IK tick) on the host.
-BENCHMARK(BM_Tick<math::Q16_16, robots::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/q16");
-BENCHMARK(BM_Tick<double, robots::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/double");
-BENCHMARK(BM_Tick<double, robots::G1Profile>)->Name("BM_Tick/g1/double");
-BENCHMARK(BM_Tick<float, robots::G1Profile>)->Name("BM_Tick/g1/float");
-BENCHMARK(BM_Tick<double, robots::SrsProfile>)->Name("BM_Tick/srs/double");
-BENCHMARK(BM_Tick<float, robots::SrsProfile>)->Name("BM_Tick/srs/float");
+BENCHMARK(BM_Tick<math::Q16_16, profiles::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/q16");
+BENCHMARK(BM_Tick<double, profiles::TiagoMcuProfile>)->Name("BM_Tick/tiago_mcu/double");
+BENCHMARK(BM_Tick<double, profiles::G1Profile>)->Name("BM_Tick/g1/double");
+BENCHMARK(BM_Tick<float, profiles::G1Profile>)->Name("BM_Tick/g1/float");
+BENCHMARK(BM_Tick<double, profiles::SrsProfile>)->Name("BM_Tick/srs/double");
+BENCHMARK(BM_Tick<float, profiles::SrsProfile>)->Name("BM_Tick/srs/float");
 
 }  // namespace

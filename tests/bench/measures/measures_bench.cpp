@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-#include "firmware/measures/activity.hpp"
+#include "firmware/control/activity.hpp"
 #include "firmware/measures/measures.hpp"
 #include "firmware/protocol/operator_input_packet.hpp"
 #include "firmware/protocol/status_packet.hpp"
@@ -15,13 +15,13 @@ namespace teleop {
 namespace {
 
 void BM_ActiveFlags(benchmark::State& st) {
-  const auto t = measures::make_activity_thresholds(measures::ActivityParams<double>{}, 0.002);
-  hal::Command<double> prev;
-  hal::Command<double> cur;
+  const auto t = control::make_activity_thresholds(control::ActivityParams<double>{}, 0.002);
+  io::Command<double> prev;
+  io::Command<double> cur;
   cur.arm_q_rad[1][6] = 1e-5;  // below threshold: every joint is compared
   std::array<bool, 2> engaged{true, true};
   for (auto _ : st) {
-    benchmark::DoNotOptimize(measures::active_flags(prev, cur, engaged, 0.0, t));
+    benchmark::DoNotOptimize(control::active_flags(prev, cur, engaged, 0.0, t));
     benchmark::DoNotOptimize(cur);
   }
 }
@@ -29,7 +29,7 @@ BENCHMARK(BM_ActiveFlags);
 
 void BM_MeasuresAdd(benchmark::State& st) {
   measures::MeasuresAccumulator<double> acc(0.002);
-  hal::TickRecord<double> r;
+  io::TickRecord<double> r;
   r.hand_speed_mps = {0.1, 0.2};
   r.min_obstacle_m = 0.5;
   std::uint32_t i = 0;
@@ -42,7 +42,7 @@ void BM_MeasuresAdd(benchmark::State& st) {
 BENCHMARK(BM_MeasuresAdd);
 
 void BM_EncodeOperatorInput(benchmark::State& st) {
-  hal::OperatorInput<double> in;
+  io::OperatorInput<double> in;
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
   for (auto _ : st) {
     ++in.sequence;
@@ -54,7 +54,7 @@ BENCHMARK(BM_EncodeOperatorInput);
 
 void BM_DecodeOperatorInput(benchmark::State& st) {
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
-  (void)protocol::encode(hal::OperatorInput<double>{}, std::span<std::uint8_t>(b));
+  (void)protocol::encode(io::OperatorInput<double>{}, std::span<std::uint8_t>(b));
   for (auto _ : st) {
     benchmark::DoNotOptimize(b);
     benchmark::DoNotOptimize(protocol::decode_operator_input<double>(b));
@@ -63,8 +63,8 @@ void BM_DecodeOperatorInput(benchmark::State& st) {
 BENCHMARK(BM_DecodeOperatorInput);
 
 void BM_EncodeStatus(benchmark::State& st) {
-  hal::Status<double> s;
-  s.minimap.count = hal::kMiniMapPoints;
+  io::Status<double> s;
+  s.minimap.count = io::kMiniMapPoints;
   std::array<std::uint8_t, protocol::kStatusBytes> b{};
   for (auto _ : st) {
     ++s.tick;
@@ -75,8 +75,8 @@ void BM_EncodeStatus(benchmark::State& st) {
 BENCHMARK(BM_EncodeStatus);
 
 void BM_DecodeStatus(benchmark::State& st) {
-  hal::Status<double> s;
-  s.minimap.count = hal::kMiniMapPoints;
+  io::Status<double> s;
+  s.minimap.count = io::kMiniMapPoints;
   std::array<std::uint8_t, protocol::kStatusBytes> b{};
   (void)protocol::encode(s, std::span<std::uint8_t>(b));
   for (auto _ : st) {

@@ -1,5 +1,5 @@
 #pragma once
-// Which components the operator is driving this tick (hal::ActiveFlag bits in
+// Which components the operator is driving this tick (io::ActiveFlag bits in
 // TickRecord::active), decided from two consecutive Commands, the clutch state and the
 // measured torso lift. The Core calls active_flags() once per tick; the study's measures
 // (measures.hpp) are then computed from the bits alone. Definitions: docs/measures.md.
@@ -12,11 +12,11 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/io/command.hpp"
+#include "firmware/io/tick_record.hpp"
 #include "firmware/math/scalar.hpp"
-#include "hal/command.hpp"
-#include "hal/tick_record.hpp"
 
-namespace teleop::measures {
+namespace teleop::control {
 
 /// Rate thresholds above which a component counts as active. Defaults sit above the jitter
 /// a still operator produces through the head filter and the IK (a few mrad/s) and well
@@ -69,7 +69,7 @@ constexpr bool moved_more_than(S a, S b, S eps) noexcept {
   return a - b > eps || b - a > eps;
 }
 
-/// The hal::ActiveFlag bits of one tick.
+/// The io::ActiveFlag bits of one tick.
 ///
 /// - head:  |pan - pan_prev| > head_step or |tilt - tilt_prev| > head_step.
 /// - torso: |lift - lift_prev| > torso_step (the target stepped or the command is ramping),
@@ -82,8 +82,7 @@ constexpr bool moved_more_than(S a, S b, S eps) noexcept {
 /// has changed yet). `torso_measured_m` is RobotState::torso_lift_m [m]; a profile without a
 /// lift torso passes its constant command, which is then never active.
 template <class S>
-constexpr std::uint32_t active_flags(const hal::Command<S>& previous,
-                                     const hal::Command<S>& current,
+constexpr std::uint32_t active_flags(const io::Command<S>& previous, const io::Command<S>& current,
                                      const std::array<bool, 2>& engaged, S torso_measured_m,
                                      const ActivityThresholds<S>& t) noexcept {
   std::uint32_t bits = 0;
@@ -91,19 +90,19 @@ constexpr std::uint32_t active_flags(const hal::Command<S>& previous,
                       t.head_step_rad) ||
       moved_more_than(current.head_pan_tilt_rad[1], previous.head_pan_tilt_rad[1],
                       t.head_step_rad)) {
-    bits |= hal::kActiveHead;
+    bits |= io::kActiveHead;
   }
   if (moved_more_than(current.torso_lift_m, previous.torso_lift_m, t.torso_step_m) ||
       moved_more_than(current.torso_lift_m, torso_measured_m, t.torso_tracking_m)) {
-    bits |= hal::kActiveTorso;
+    bits |= io::kActiveTorso;
   }
-  constexpr std::array<std::uint32_t, 2> kArmBits{hal::kActiveLeftArm, hal::kActiveRightArm};
+  constexpr std::array<std::uint32_t, 2> kArmBits{io::kActiveLeftArm, io::kActiveRightArm};
   for (std::size_t side = 0; side < 2; ++side) {
     if (!engaged[side]) {
       continue;
     }
     bool moved = current.gripper_closed[side] != previous.gripper_closed[side];
-    for (std::size_t j = 0; j < hal::kArmJoints && !moved; ++j) {
+    for (std::size_t j = 0; j < io::kArmJoints && !moved; ++j) {
       moved =
           moved_more_than(current.arm_q_rad[side][j], previous.arm_q_rad[side][j], t.arm_step_rad);
     }
@@ -115,9 +114,9 @@ constexpr std::uint32_t active_flags(const hal::Command<S>& previous,
       current.base.vx_mps * current.base.vx_mps + current.base.vy_mps * current.base.vy_mps;
   if (speed_sq > t.base_speed_sq_m2ps2 ||
       moved_more_than(current.base.wz_radps, S(0), t.base_yaw_rate_radps)) {
-    bits |= hal::kActiveBase;
+    bits |= io::kActiveBase;
   }
   return bits;
 }
 
-}  // namespace teleop::measures
+}  // namespace teleop::control

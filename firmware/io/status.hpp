@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace teleop::hal {
+namespace teleop::io {
 
 inline constexpr std::size_t kMiniMapPoints = 72;
 
@@ -77,4 +77,4 @@ struct Status {
   std::uint32_t input_flags = 0;  ///< InputFlag bits
 };
 
-}  // namespace teleop::hal
+}  // namespace teleop::io

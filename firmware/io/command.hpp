@@ -3,9 +3,9 @@
 
 #include <array>
 
-#include "hal/robot_state.hpp"
+#include "firmware/io/robot_state.hpp"
 
-namespace teleop::hal {
+namespace teleop::io {
 
 template <class S>
 struct BaseTwist {
@@ -23,4 +23,4 @@ struct Command {
   BaseTwist<S> base;
 };
 
-}  // namespace teleop::hal
+}  // namespace teleop::io

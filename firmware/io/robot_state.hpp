@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace teleop::hal {
+namespace teleop::io {
 
 inline constexpr std::size_t kArmJoints = 7;
 inline constexpr std::size_t kMaxScanRays = 360;
@@ -39,4 +39,4 @@ struct RobotState {
   RangeScan<S> scan;
 };
 
-}  // namespace teleop::hal
+}  // namespace teleop::io

@@ -9,7 +9,7 @@
 
 #include "firmware/math/pose.hpp"
 
-namespace teleop::hal {
+namespace teleop::io {
 
 /// Which controller family produced the sample: selects the device mapping.
 enum class InputDevice : std::uint8_t {
@@ -45,4 +45,4 @@ struct OperatorInput {
   std::array<ControllerInput<S>, 2> hands{};  ///< [0] left, [1] right
 };
 
-}  // namespace teleop::hal
+}  // namespace teleop::io

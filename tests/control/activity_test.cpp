@@ -1,13 +1,13 @@
 // active_flags(): each component's definition of "active", at and around its threshold.
 
-#include "firmware/measures/activity.hpp"
+#include "firmware/control/activity.hpp"
 
 #include <gtest/gtest.h>
 
-namespace teleop::measures {
+namespace teleop::control {
 namespace {
 
-using Cmd = hal::Command<double>;
+using Cmd = io::Command<double>;
 constexpr double kPeriodS = 0.002;  // 500 Hz
 
 ActivityThresholds<double> thresholds() {
@@ -46,8 +46,8 @@ TEST(Activity, Head_WhenPanOrTiltStepsAboveThreshold) {
   tilt.head_pan_tilt_rad[1] = -1.5 * eps;
   Cmd below = prev;
   below.head_pan_tilt_rad = {0.5 * eps, -0.5 * eps};
-  EXPECT_EQ(flags(prev, pan), hal::kActiveHead);
-  EXPECT_EQ(flags(prev, tilt), hal::kActiveHead);
+  EXPECT_EQ(flags(prev, pan), io::kActiveHead);
+  EXPECT_EQ(flags(prev, tilt), io::kActiveHead);
   EXPECT_EQ(flags(prev, below), 0U);
 }
 
@@ -57,9 +57,9 @@ TEST(Activity, Torso_WhenTargetStepsOrStillTravelling) {
   Cmd step = prev;
   step.torso_lift_m = 0.15;
   // Target stepped this tick.
-  EXPECT_EQ(flags(prev, step, {false, false}, 0.10), hal::kActiveTorso);
+  EXPECT_EQ(flags(prev, step, {false, false}, 0.10), io::kActiveTorso);
   // Target held, but the lift is 1 cm short of it: still travelling.
-  EXPECT_EQ(flags(step, step, {false, false}, 0.14), hal::kActiveTorso);
+  EXPECT_EQ(flags(step, step, {false, false}, 0.14), io::kActiveTorso);
   // Target held and reached within the 2 mm tracking tolerance.
   EXPECT_EQ(flags(step, step, {false, false}, 0.149), 0U);
 }
@@ -69,11 +69,11 @@ TEST(Activity, Arm_OnlyWhenEngagedAndJointMoves) {
   Cmd prev;
   Cmd moved = prev;
   moved.arm_q_rad[1][6] = 2.0 * eps;  // right wrist
-  EXPECT_EQ(flags(prev, moved, {false, true}), hal::kActiveRightArm);
+  EXPECT_EQ(flags(prev, moved, {false, true}), io::kActiveRightArm);
   EXPECT_EQ(flags(prev, moved, {true, false}), 0U) << "paused arm (e.g. homing) is not active";
   Cmd left = prev;
   left.arm_q_rad[0][0] = -2.0 * eps;
-  EXPECT_EQ(flags(prev, left, {true, true}), hal::kActiveLeftArm);
+  EXPECT_EQ(flags(prev, left, {true, true}), io::kActiveLeftArm);
   Cmd tiny = prev;
   tiny.arm_q_rad[0][3] = 0.5 * eps;
   EXPECT_EQ(flags(prev, tiny, {true, true}), 0U);
@@ -83,7 +83,7 @@ TEST(Activity, Arm_WhenEngagedGripperToggles) {
   Cmd prev;
   Cmd closed = prev;
   closed.gripper_closed[0] = true;
-  EXPECT_EQ(flags(prev, closed, {true, false}), hal::kActiveLeftArm);
+  EXPECT_EQ(flags(prev, closed, {true, false}), io::kActiveLeftArm);
   EXPECT_EQ(flags(prev, closed, {false, false}), 0U);
 }
 
@@ -96,12 +96,12 @@ TEST(Activity, Base_WhenTwistAboveThreshold) {
   c.base.vy_mps = 0.004;  // |v| = 0.005 exactly: not strictly above
   EXPECT_EQ(flags(prev, c), 0U);
   c.base.vy_mps = 0.0041;
-  EXPECT_EQ(flags(prev, c), hal::kActiveBase);
+  EXPECT_EQ(flags(prev, c), io::kActiveBase);
   Cmd yaw = prev;
   yaw.base.wz_radps = -0.02;
-  EXPECT_EQ(flags(prev, yaw), hal::kActiveBase);
+  EXPECT_EQ(flags(prev, yaw), io::kActiveBase);
   // A constant non-zero twist stays active: the operator is holding the pad.
-  EXPECT_EQ(flags(yaw, yaw), hal::kActiveBase);
+  EXPECT_EQ(flags(yaw, yaw), io::kActiveBase);
 }
 
 TEST(Activity, AllComponents_Together) {
@@ -112,19 +112,19 @@ TEST(Activity, AllComponents_Together) {
   c.arm_q_rad[0][2] = 0.01;
   c.arm_q_rad[1][2] = 0.01;
   c.base.vx_mps = 0.1;
-  EXPECT_EQ(flags(prev, c, {true, true}, 0.0), hal::kActiveHead | hal::kActiveTorso |
-                                                   hal::kActiveLeftArm | hal::kActiveRightArm |
-                                                   hal::kActiveBase);
+  EXPECT_EQ(flags(prev, c, {true, true}, 0.0), io::kActiveHead | io::kActiveTorso |
+                                                   io::kActiveLeftArm | io::kActiveRightArm |
+                                                   io::kActiveBase);
 }
 
 TEST(Activity, FloatInstantiation_MatchesDouble) {
-  hal::Command<float> prev;
-  hal::Command<float> c;
+  io::Command<float> prev;
+  io::Command<float> c;
   c.head_pan_tilt_rad[0] = 0.001F;  // 0.5 rad/s at 500 Hz
   c.base.wz_radps = 0.005F;         // below 0.01 rad/s
   const auto t = make_activity_thresholds(ActivityParams<float>{}, 0.002F);
-  EXPECT_EQ(active_flags(prev, c, {false, false}, 0.0F, t), hal::kActiveHead);
+  EXPECT_EQ(active_flags(prev, c, {false, false}, 0.0F, t), io::kActiveHead);
 }
 
 }  // namespace
-}  // namespace teleop::measures
+}  // namespace teleop::control

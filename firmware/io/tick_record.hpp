@@ -5,9 +5,9 @@
 #include <array>
 #include <cstdint>
 
-#include "hal/command.hpp"
+#include "firmware/io/command.hpp"
 
-namespace teleop::hal {
+namespace teleop::io {
 
 /// Which components were active this tick (bitmask in TickRecord::active).
 /// Definitions of "active" per component: docs/measures.md.
@@ -33,4 +33,4 @@ struct TickRecord {
   std::uint32_t input_flags = 0;  ///< InputFlag bits
 };
 
-}  // namespace teleop::hal
+}  // namespace teleop::io
