@@ -83,6 +83,19 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     list_all(out);
     return 0;
   }
+  if (o.list_params_markdown) {
+    out << params_markdown();
+    return 0;
+  }
+  const ParamsLoad params = load_params(o);
+  if (!params.ok()) {
+    err << "host_sim: " << params.error << "\n";
+    return 2;
+  }
+  if (o.list_params) {
+    out << list_params_text(params.params);
+    return 0;
+  }
   const std::string scene_name = o.scene.empty() ? default_scene_name() : o.scene;
   const Scene& scene = *find_scene(scene_name);
 
@@ -122,7 +135,7 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   ro.seed = o.seed;
   // A recording plays for its whole length (or --seconds): its last row is held, not "done".
   ro.end_on_success = !is_csv_operator(o.op);
-  Simulation sim(scene, make_core_controller(o.profile, scene.time_limit_s), std::move(op), ro);
+  Simulation sim(scene, make_core_controller(o.profile, params.params, scene.time_limit_s), std::move(op), ro);
   sim.set_log(&log);
   ProgressBar bar(sim.duration_s());
   const auto* scripted = dynamic_cast<const ScriptedOperator*>(&sim.op());

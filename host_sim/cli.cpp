@@ -1,7 +1,14 @@
 #include "host_sim/cli.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "firmware/control/control_param_text.hpp"
+#include "firmware/profiles/profiles.hpp"
 
 #include "host_sim/controller.hpp"
 #include "host_sim/scene.hpp"
@@ -30,7 +37,196 @@ bool contains(const C& c, const std::string& v) {
   }
   return false;
 }
+
+/// A number as the table and the messages print it (shortest form that reads back).
+std::string num_text(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string range_text(const control::ParamInfo& p) {
+  if (p.type == control::ParamType::kBool) {
+    return "true or false";
+  }
+  if (p.type == control::ParamType::kEnum) {
+    return std::string(p.choices[0]) + " or " + std::string(p.choices[1]);
+  }
+  std::string r = p.type == control::ParamType::kInt ? "an integer in [" : "a number in [";
+  r.append(num_text(p.min)).append(", ").append(num_text(p.max)).append("]");
+  if (p.unit != "-") {
+    r.append(" ").append(p.unit);
+  }
+  return r;
+}
+
+std::string type_text(control::ParamType t) {
+  switch (t) {
+    case control::ParamType::kDouble:
+      return "number";
+    case control::ParamType::kInt:
+      return "integer";
+    case control::ParamType::kBool:
+      return "bool";
+    case control::ParamType::kEnum:
+      return "choice";
+  }
+  return "?";
+}
+
+std::string value_text(const control::ParamInfo& p, const control::ControlParams& params) {
+  char buf[48];
+  const std::size_t n = control::format_param_value(p, params, buf);
+  return std::string(buf, n);
+}
+
+/// One line for a failed check of `name = value` (value as the user wrote it).
+std::string describe(const control::ParamCheck& c, std::string_view name, std::string_view value,
+                     const control::ControlParams& params) {
+  using control::ParamStatus;
+  const std::string n = c.param != nullptr ? std::string(c.param->name) : std::string(name);
+  switch (c.status) {
+    case ParamStatus::kOk:
+      return {};
+    case ParamStatus::kUnknownName:
+      return "unknown parameter '" + std::string(name) + "' (see --list-params)";
+    case ParamStatus::kSyntax:
+      return "expected NAME=VALUE, got '" + std::string(name) + "'";
+    case ParamStatus::kBadValue:
+      return "parameter '" + n + "' wants " + range_text(*c.param) + ", got '" +
+             std::string(value) + "'";
+    case ParamStatus::kOutOfRange:
+      return "parameter '" + n + "' = " + std::string(value) + " is out of range: it wants " +
+             range_text(*c.param);
+    case ParamStatus::kNotPowerOfTwo:
+      return "parameter '" + n + "' = " + std::string(value) + " must be a power of two in [" +
+             num_text(c.param->min) + ", " + num_text(c.param->max) + "]";
+    case ParamStatus::kOrder:
+      return "parameter '" + n + "' (" + value_text(*c.param, params) + ") must be below '" +
+             std::string(c.other->name) + "' (" + value_text(*c.other, params) + ")";
+  }
+  return "bad parameter";
+}
+
+std::string trimmed(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) {
+    s.remove_suffix(1);
+  }
+  return std::string(s);
+}
 }  // namespace
+
+ParamsLoad load_params(const CliOptions& o) {
+  ParamsLoad r;
+  const std::optional<control::ControlParams> defaults = default_params(o.profile);
+  if (!defaults) {
+    r.error = "unknown profile '" + o.profile + "'";
+    return r;
+  }
+  r.params = *defaults;
+  if (!o.params_file.empty()) {
+    std::ifstream f(o.params_file, std::ios::binary);
+    if (!f.is_open()) {
+      r.error = "cannot open the parameters file '" + o.params_file + "'";
+      return r;
+    }
+    std::stringstream text;
+    text << f.rdbuf();
+    if (f.bad()) {
+      r.error = "cannot read the parameters file '" + o.params_file + "'";
+      return r;
+    }
+    const std::string s = text.str();
+    const control::ParamFileCheck c = control::apply_param_text(r.params, s);
+    if (!c.ok()) {
+      // Re-read the failing line for the message.
+      std::string_view rest = s;
+      for (std::size_t i = 1; i < c.line; ++i) {
+        rest.remove_prefix(rest.find('\n') + 1);
+      }
+      std::string_view line = rest.substr(0, rest.find('\n'));
+      line = line.substr(0, line.find('#'));
+      const std::size_t eq = line.find('=');
+      const std::string name = trimmed(eq == std::string_view::npos ? line : line.substr(0, eq));
+      const std::string value = eq == std::string_view::npos ? "" : trimmed(line.substr(eq + 1));
+      r.error = o.params_file + ":" + std::to_string(c.line) + ": " +
+                (c.check.status == control::ParamStatus::kSyntax
+                     ? "expected 'name = value', got '" + trimmed(line) + "'"
+                     : describe(c.check, name, value, r.params));
+      return r;
+    }
+  }
+  for (const std::string& a : o.param_sets) {
+    const control::ParamCheck c = control::set_param_assignment(r.params, a);
+    if (!c.ok()) {
+      const std::size_t eq = a.find('=');
+      const std::string name = eq == std::string::npos ? a : trimmed(a.substr(0, eq));
+      const std::string value = eq == std::string::npos ? "" : trimmed(a.substr(eq + 1));
+      r.error = "--param: " + describe(c, c.status == control::ParamStatus::kSyntax ? a : name,
+                                       value, r.params);
+      return r;
+    }
+  }
+  const control::ParamCheck all = control::validate_params(r.params);
+  if (!all.ok()) {
+    r.error = describe(all, all.param->name, value_text(*all.param, r.params), r.params);
+  }
+  return r;
+}
+
+std::string list_params_text(const control::ControlParams& params) {
+  std::string out;
+  for (const control::ParamInfo& p : control::kControlParamTable) {
+    char line[512];
+    std::snprintf(line, sizeof line, "%-34s %-8s %-12s %-32s %s\n", std::string(p.name).c_str(),
+                  type_text(p.type).c_str(), value_text(p, params).c_str(),
+                  range_text(p).c_str(), std::string(p.reason).c_str());
+    out += line;
+  }
+  return out;
+}
+
+
+std::string params_markdown() {
+  using P = control::ControlParams;
+  struct Column {
+    const char* name;
+    const P& params;
+  };
+  const std::array<Column, 4> cols{{{"tiago", profiles::TiagoProfile::kDefaultParams},
+                                    {"tiago_mcu", profiles::TiagoMcuProfile::kDefaultParams},
+                                    {"g1", profiles::G1Profile::kDefaultParams},
+                                    {"srs", profiles::SrsProfile::kDefaultParams}}};
+  std::string out = "| parameter | unit | range |";
+  for (const Column& c : cols) {
+    out += std::string(" ") + c.name + " |";
+  }
+  out += " why |\n|---|---|---|";
+  for (std::size_t i = 0; i < cols.size(); ++i) {
+    out += "---|";
+  }
+  out += "---|\n";
+  for (const control::ParamInfo& p : control::kControlParamTable) {
+    std::string range;
+    if (p.type == control::ParamType::kBool) {
+      range = "true, false";
+    } else if (p.type == control::ParamType::kEnum) {
+      range.append(p.choices[0]).append(", ").append(p.choices[1]);
+    } else {
+      range.append("[").append(num_text(p.min)).append(", ").append(num_text(p.max)).append("]");
+    }
+    out.append("| `").append(p.name).append("` | ").append(p.unit).append(" | ");
+    out.append(range).append(" |");
+    for (const Column& c : cols) {
+      out.append(" ").append(value_text(p, c.params)).append(" |");
+    }
+    out.append(" ").append(p.reason).append(" |\n");
+  }
+  return out;
+}
 
 bool is_csv_operator(const std::string& op) {
   return op.size() > 4 && op.compare(op.size() - 4, 4, ".csv") == 0;
@@ -38,11 +234,14 @@ bool is_csv_operator(const std::string& op) {
 
 std::string usage() {
   return "usage: host_sim [--list] [--scene NAME] [--operator NAME|FILE.csv] [--seconds S]\n"
-         "                [--seed N] [--out DIR] [--profile tiago|g1] [--help]\n"
+         "                [--seed N] [--out DIR] [--profile tiago|g1] [--params FILE]\n"
+         "                [--param NAME=VALUE]... [--list-params] [--help]\n"
          "Runs a scene of the simulated home headless with a scripted (or recorded) VR\n"
          "operator driving the control core; writes log.csv, measures.json, topdown.png and\n"
          "gui.png to DIR (default ./host_sim_out). With no arguments: the default scene\n"
-         "with its sequential operator. See docs/host_sim.md.\n";
+         "with its sequential operator. --params reads `name = value` lines, --param (repeatable,\n"
+         "after the file) sets one; --list-params prints every parameter with the value the\n"
+         "run would use. See docs/host_sim.md and docs/control-loop.md.\n";
 }
 
 CliParse parse_cli(const std::vector<std::string>& args) {
@@ -61,8 +260,17 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       p.options.list = true;
       continue;
     }
+    if (a == "--list-params") {
+      p.options.list_params = true;
+      continue;
+    }
+    if (a == "--list-params-markdown") {
+      p.options.list_params_markdown = true;
+      continue;
+    }
     static const std::vector<std::string> kValued{"--scene", "--operator", "--seconds",
-                                                  "--seed",  "--out",      "--profile"};
+                                                  "--seed",  "--out",      "--profile",
+                                                  "--param", "--params"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }
@@ -90,6 +298,13 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       if (!parse_seed(v, p.options.seed)) {
         return fail("--seed wants an integer in [0, 4294967295], got '" + v + "'");
       }
+    } else if (a == "--param") {
+      if (v.find('=') == std::string::npos) {
+        return fail("--param wants NAME=VALUE, got '" + v + "'");
+      }
+      p.options.param_sets.push_back(v);
+    } else if (a == "--params") {
+      p.options.params_file = v;
     } else if (a == "--out") {
       p.options.out_dir = v;
     } else if (a == "--profile") {

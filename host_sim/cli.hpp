@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "firmware/control/control_params.hpp"
+
 namespace teleop::host_sim {
 
 struct CliOptions {
@@ -17,6 +19,10 @@ struct CliOptions {
   std::string out_dir = "host_sim_out";
   double seconds = 0.0;  ///< 0: the scene's own cap [s]
   std::uint32_t seed = 1;
+  bool list_params = false;              ///< print the parameter table for the profile
+  bool list_params_markdown = false;     ///< print the table of docs/control-loop.md
+  std::string params_file;               ///< --params FILE (empty: none)
+  std::vector<std::string> param_sets;   ///< --param NAME=VALUE, in order (after the file)
 };
 
 struct CliParse {
@@ -29,6 +35,24 @@ struct CliParse {
 /// unknown scenes, operators and profiles are errors. A .csv operator is only checked for
 /// its name here; its content is checked when it is loaded.
 CliParse parse_cli(const std::vector<std::string>& args);
+
+/// The parameters a run uses: the profile's defaults, then the --params file, then each
+/// --param in order. On a problem `error` is one line naming the parameter (and its range)
+/// and the result is not to be used.
+struct ParamsLoad {
+  control::ControlParams params{};
+  std::string error;
+  bool ok() const noexcept { return error.empty(); }
+};
+ParamsLoad load_params(const CliOptions& options);
+
+/// The --list-params text: every parameter with its type, unit, range, the value in
+/// `params` and its reason.
+std::string list_params_text(const control::ControlParams& params);
+
+/// Every parameter with each profile's default, as the Markdown table of
+/// docs/control-loop.md (a test keeps the two equal).
+std::string params_markdown();
 
 /// The --help text.
 std::string usage();

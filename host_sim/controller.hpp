@@ -13,6 +13,9 @@
 #include "firmware/io/robot_state.hpp"
 #include "firmware/io/status.hpp"
 #include "firmware/io/tick_record.hpp"
+#include <optional>
+
+#include "firmware/control/control_params.hpp"
 #include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::host_sim {
@@ -32,13 +35,24 @@ class Controller {
   virtual double period_s() const = 0;
   /// The robot this core was built for.
   virtual const robots::RobotSpec& spec() const = 0;
+  /// The parameters it runs with.
+  virtual const control::ControlParams& params() const = 0;
 };
 
 /// Profiles the executable offers ("tiago", and "g1" when its spec is in the tree).
 std::vector<std::string> profile_names();
 
-/// control::Core<double, Profile> for `profile`, with the task's time limit [s] (0 = none)
-/// shown as the status countdown. Returns nullptr for an unknown profile name.
+/// The profile's default parameters; nothing for an unknown profile name.
+std::optional<control::ControlParams> default_params(const std::string& profile);
+
+/// control::Core<double, Profile> for `profile` with `params` (which must pass
+/// control::validate_params) and the task's time limit [s] (0 = none) shown as the status
+/// countdown. Returns nullptr for an unknown profile name.
+std::unique_ptr<Controller> make_core_controller(const std::string& profile,
+                                                 const control::ControlParams& params,
+                                                 double time_limit_s);
+
+/// The same with the profile's default parameters.
 std::unique_ptr<Controller> make_core_controller(const std::string& profile, double time_limit_s);
 
 }  // namespace teleop::host_sim

@@ -10,8 +10,8 @@ namespace {
 template <class Profile>
 class CoreController final : public Controller {
  public:
-  explicit CoreController(double time_limit_s)
-      : core_(Profile::kDefaultParams, control::CoreConfig{time_limit_s}) {}
+  CoreController(const control::ControlParams& params, double time_limit_s)
+      : core_(params, control::CoreConfig{time_limit_s}) {}
   ControlOutput step(const io::OperatorInput<double>& in,
                      const io::RobotState<double>& state) override {
     const control::Output<double> o = core_.step(in, state);
@@ -19,6 +19,7 @@ class CoreController final : public Controller {
   }
   double period_s() const override { return core_.period_s(); }
   const robots::RobotSpec& spec() const override { return Profile::kSpec; }
+  const control::ControlParams& params() const override { return core_.params(); }
 
  private:
   control::Core<double, Profile> core_;
@@ -29,14 +30,31 @@ std::vector<std::string> profile_names() {
   return {"tiago", "g1"};
 }
 
-std::unique_ptr<Controller> make_core_controller(const std::string& profile, double time_limit_s) {
+std::optional<control::ControlParams> default_params(const std::string& profile) {
   if (profile == "tiago") {
-    return std::make_unique<CoreController<profiles::TiagoProfile>>(time_limit_s);
+    return profiles::TiagoProfile::kDefaultParams;
   }
   if (profile == "g1") {
-    return std::make_unique<CoreController<profiles::G1Profile>>(time_limit_s);
+    return profiles::G1Profile::kDefaultParams;
+  }
+  return std::nullopt;
+}
+
+std::unique_ptr<Controller> make_core_controller(const std::string& profile,
+                                                 const control::ControlParams& params,
+                                                 double time_limit_s) {
+  if (profile == "tiago") {
+    return std::make_unique<CoreController<profiles::TiagoProfile>>(params, time_limit_s);
+  }
+  if (profile == "g1") {
+    return std::make_unique<CoreController<profiles::G1Profile>>(params, time_limit_s);
   }
   return nullptr;
+}
+
+std::unique_ptr<Controller> make_core_controller(const std::string& profile, double time_limit_s) {
+  const std::optional<control::ControlParams> p = default_params(profile);
+  return p ? make_core_controller(profile, *p, time_limit_s) : nullptr;
 }
 
 }  // namespace teleop::host_sim

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "host_sim/controller.hpp"
 #include "host_sim/render.hpp"
+#include "host_sim/simulation.hpp"
 
 namespace teleop::host_sim {
 
@@ -32,7 +34,15 @@ void rounded(cairo_t* cr, double x, double y, double w, double h, double r) {
 }
 
 /// One arm's panel: ACTIVE / PAUSED, gripper, extension and its warning.
-void arm_panel(cairo_t* cr, double x, double y, const char* name, const io::ArmStatus<double>& a) {
+/// A threshold as the GUI prints it ("0.7", "0.55").
+std::string short_num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+void arm_panel(cairo_t* cr, double x, double y, const char* name, const io::ArmStatus<double>& a,
+               double delta_arm_m) {
   rounded(cr, x, y, 220, 92, 10);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
   cairo_fill(cr);
@@ -56,7 +66,7 @@ void arm_panel(cairo_t* cr, double x, double y, const char* name, const io::ArmS
   text(cr, x + 12, y + 52, line, 13);
   if (a.extension_warning) {
     cairo_set_source_rgb(cr, 1.0, 0.6, 0.1);
-    text(cr, x + 12, y + 78, "ARM EXTENDED > 0.7 m", 13, true);
+    text(cr, x + 12, y + 78, "ARM EXTENDED > " + short_num(delta_arm_m) + " m", 13, true);
   }
 }
 
@@ -83,14 +93,14 @@ void torso_gauge(cairo_t* cr, double x, double y, const io::Status<double>& s) {
 
 /// The obstacle mini-map: the base in the middle, returns as dots, the red zone as a ring.
 void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footprint_m,
-             const io::MiniMap<double>& m) {
+             double red_m, const io::MiniMap<double>& m) {
   const double range_m = 1.5;  // what the map shows around the base [m]
   const double k = radius_px / range_m;
   cairo_arc(cr, cx, cy, radius_px + 8, 0, 2 * M_PI);
   cairo_set_source_rgba(cr, 0, 0, 0, 0.6);
   cairo_fill(cr);
-  // Red zone: within 0.1 m of the footprint.
-  cairo_arc(cr, cx, cy, (footprint_m + 0.1) * k, 0, 2 * M_PI);
+  // Red zone: within proximity_red_m of the footprint.
+  cairo_arc(cr, cx, cy, (footprint_m + red_m) * k, 0, 2 * M_PI);
   cairo_set_source_rgba(cr, 0.9, 0.1, 0.1, m.proximity == io::Proximity::kRed ? 0.55 : 0.18);
   cairo_fill(cr);
   cairo_arc(cr, cx, cy, footprint_m * k, 0, 2 * M_PI);
@@ -131,7 +141,7 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
   text(cr, cx - 45, cy + radius_px + 28, v, 13);
 }
 
-std::vector<std::string> warnings(const io::Status<double>& s) {
+std::vector<std::string> warnings(const io::Status<double>& s, const control::ControlParams& p) {
   std::vector<std::string> w;
   const std::uint32_t l = s.limits_hit;
   if ((s.input_flags & io::kInputLost) != 0U) {
@@ -141,7 +151,7 @@ std::vector<std::string> warnings(const io::Status<double>& s) {
     w.emplace_back("CONTROLLER TRACKING LOST");
   }
   if (s.damping_active) {
-    w.emplace_back("BASE SLOWED (x0.5)");
+    w.emplace_back("BASE SLOWED (x" + short_num(p.damping_alpha) + ")");
   }
   if ((l & io::kLimitHeadPan) != 0U) {
     w.emplace_back("HEAD PAN LIMIT");
@@ -159,7 +169,7 @@ std::vector<std::string> warnings(const io::Status<double>& s) {
     w.emplace_back("TORSO AT LIMIT");
   }
   if (s.minimap.proximity == io::Proximity::kRed) {
-    w.emplace_back("OBSTACLE < 0.1 m");
+    w.emplace_back("OBSTACLE < " + short_num(p.proximity_red_m) + " m");
   }
   if (s.minimap.proximity == io::Proximity::kNoScan) {
     w.emplace_back("NO LIDAR SCAN");
@@ -170,6 +180,7 @@ std::vector<std::string> warnings(const io::Status<double>& s) {
 
 bool render_gui(const Simulation& sim, const std::string& path) {
   const io::Status<double>& s = sim.status();
+  const control::ControlParams& params = sim.controller().params();
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kW, kH);
   cairo_t* cr = cairo_create(surface);
   // Stand-in for the head camera's video: a dim room gradient.
@@ -182,10 +193,11 @@ bool render_gui(const Simulation& sim, const std::string& path) {
   cairo_set_source_rgba(cr, 1, 1, 1, 0.25);
   text(cr, kW / 2.0 - 95, kH / 2.0, "head camera view", 20);
 
-  arm_panel(cr, 20, 20, "LEFT ARM", s.arms[0]);
-  arm_panel(cr, kW - 240, 20, "RIGHT ARM", s.arms[1]);
+  arm_panel(cr, 20, 20, "LEFT ARM", s.arms[0], params.delta_arm_m);
+  arm_panel(cr, kW - 240, 20, "RIGHT ARM", s.arms[1], params.delta_arm_m);
   torso_gauge(cr, kW - 90, 170, s);
-  minimap(cr, 130, kH - 150, 100, sim.plant().spec().base.footprint_radius_m, s.minimap);
+  minimap(cr, 130, kH - 150, 100, sim.plant().spec().base.footprint_radius_m,
+          params.proximity_red_m, s.minimap);
 
   if (s.has_time_limit) {
     const int left = static_cast<int>(std::ceil(s.remaining_s));
@@ -202,7 +214,7 @@ bool render_gui(const Simulation& sim, const std::string& path) {
     text(cr, kW / 2.0 - 48, 52, t, 32, true);
   }
 
-  const std::vector<std::string> w = warnings(s);
+  const std::vector<std::string> w = warnings(s, params);
   double y = kH - 40.0 - 30.0 * static_cast<double>(w.size());
   for (const std::string& line : w) {
     rounded(cr, kW / 2.0 - 150, y - 21, 300, 28, 6);

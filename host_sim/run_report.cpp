@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "firmware/control/control_param_text.hpp"
 #include "firmware/measures/measure_table.hpp"
 
 namespace teleop::host_sim {
@@ -33,6 +34,18 @@ std::string measures_json(const Simulation& sim, const RunInfo& info) {
   j += "  \"operator\": " + quoted(info.op) + ",\n";
   j += "  \"profile\": " + quoted(info.profile) + ",\n";
   j += "  \"seed\": " + std::to_string(info.seed) + ",\n";
+  j += "  \"params\": {\n";
+  const control::ControlParams& params = sim.controller().params();
+  for (std::size_t i = 0; i < control::kControlParamTable.size(); ++i) {
+    const control::ParamInfo& p = control::kControlParamTable[i];
+    char buf[48];
+    const std::size_t n = control::format_param_value(p, params, buf);
+    const std::string v(buf, n);
+    j += "    " + quoted(std::string(p.name)) + ": ";
+    j += p.type == control::ParamType::kEnum ? quoted(v) : v;
+    j += i + 1 < control::kControlParamTable.size() ? ",\n" : "\n";
+  }
+  j += "  },\n";
   j += std::string("  \"success\": ") + (sim.success() ? "true" : "false") + ",\n";
   j += "  \"task_time_s\": " + num(sim.task_time_s()) + ",\n";
   j += "  \"time_limit_s\": " + num(sim.scene().time_limit_s) + ",\n";

@@ -49,6 +49,7 @@ class Simulation {
   const io::Status<double>& status() const noexcept { return status_; }
   const Scene& scene() const noexcept { return scene_; }
   const Operator& op() const noexcept { return *op_; }
+  const Controller& controller() const noexcept { return *controller_; }
   /// Base positions every 0.1 s, for the top-down picture [m].
   const std::vector<Vec2d>& path() const noexcept { return path_; }
 

@@ -1,5 +1,6 @@
 teleop_add_test(test_control EMBEDDED SOURCES
   activity_test.cpp
+  param_table_test.cpp
   input_mapping_test.cpp
   head_test.cpp
   arm_test.cpp
@@ -10,7 +11,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   golden_test.cpp
   property_test.cpp)
 target_compile_definitions(test_control PRIVATE
-  TELEOP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+  TELEOP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden" TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Replaces the global allocation functions: its own executable, so nothing else is affected.
 teleop_add_test(test_control_noheap EMBEDDED SOURCES no_heap_test.cpp)

@@ -5,9 +5,11 @@ teleop_add_test(test_host_sim SOURCES
   world_test.cpp
   objects_test.cpp
   cli_test.cpp
+  params_cli_test.cpp
   csv_operator_test.cpp
   lsan_suppressions.cpp
   LIBS teleop_host_sim)
+target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
   scenes_test.cpp
   determinism_test.cpp
