@@ -1,5 +1,5 @@
 #pragma once
-// log.csv: one row per tick, the columns issue 4 lists (docs/host_sim.md describes each).
+// log.csv: one row per tick, in the columns docs/host_sim.md describes.
 // Numbers are written with std::to_chars at fixed precision, so that the file is the same
 // byte for byte on every run and the writer costs little per tick.
 

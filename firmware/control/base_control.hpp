@@ -24,7 +24,7 @@ struct BaseIn {
   bool damping = false;      ///< multiply by alpha this tick
   bool stop = false;         ///< link lost (or input invalid too long): zero now
   bool hold = false;         ///< input invalid this tick: keep the last command
-  S extra_yaw_radps = S(0);  ///< assist yaw (DESIGN 9), added before the limits
+  S extra_yaw_radps = S(0);  ///< assist yaw (head-pan limit), added before the limits
 };
 
 template <class S>

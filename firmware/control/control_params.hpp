@@ -1,8 +1,9 @@
 #pragma once
 // The parameters the paper leaves open (and the ones it fixes, Table I), as one plain
-// constexpr aggregate per robot profile. Values are in double and SI units; Core converts
-// them once into its scalar at construction. Every default and its reason:
-// docs/control-loop.md.
+// aggregate: a run-time value, each profile giving its defaults. Values are in double and SI
+// units; Core converts them once into its scalar at construction. Names, units, ranges and
+// reasons are declared once in control_param_table.hpp (a field added here without an entry
+// there fails a test).
 
 #include <cstdint>
 
@@ -20,8 +21,8 @@ enum class ExtensionMeasure : std::uint8_t {
   kForward = 1,    ///< forward (+x of the torso link) component (the paper's released code)
 };
 
-/// Options from DESIGN section 9 ("beyond the paper"); all off by default so that the
-/// paper's behaviour stays the baseline.
+/// Options beyond the paper; all off by default so that the paper's behaviour stays the
+/// baseline.
 struct AssistOptions {
   bool base_yaw_at_head_pan_limit = false;  ///< base turns while head pan is at its limit
   double head_pan_yaw_gain_per_s = 1.0;     ///< yaw rate per rad of pan beyond the limit [1/s]

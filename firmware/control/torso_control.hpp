@@ -21,8 +21,7 @@ struct TorsoIn {
 
 template <class S>
 struct TorsoOut {
-  S lift_m = S(0);    ///< commanded lift [m]
-  S target_m = S(0);  ///< height target [m]
+  S lift_m = S(0);  ///< commanded lift [m]
   std::uint32_t limits = 0;
 };
 
@@ -77,7 +76,6 @@ class TorsoController {
     const S t = target();
     cmd_ += math::clamp(t - cmd_, -max_step_, max_step_);
     out.lift_m = cmd_;
-    out.target_m = t;
     return out;
   }
 

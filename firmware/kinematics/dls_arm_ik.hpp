@@ -15,6 +15,7 @@ template <class S>
 class DlsArmIk {
  public:
   static constexpr std::size_t kN = kArmJoints;
+  using Joints = std::array<S, kN>;
 
   /// Converts the spec once; solve() then does bounded work.
   explicit DlsArmIk(const ArmSpec& spec) noexcept : chain_(spec) {}

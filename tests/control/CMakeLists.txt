@@ -1,6 +1,7 @@
 teleop_add_test(test_control EMBEDDED SOURCES
   activity_test.cpp
   param_table_test.cpp
+  concepts_test.cpp
   input_mapping_test.cpp
   head_test.cpp
   arm_test.cpp
