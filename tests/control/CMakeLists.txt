@@ -8,7 +8,13 @@ teleop_add_test(test_control EMBEDDED SOURCES
   device_assist_test.cpp
   safety_test.cpp
   golden_test.cpp
-  property_test.cpp)
+  property_test.cpp
+  # The blocks on their own, without a Core.
+  blocks/pad_mapping_test.cpp
+  blocks/tracking_monitor_test.cpp
+  blocks/link_watchdog_test.cpp
+  blocks/hand_speed_test.cpp
+  blocks/countdown_test.cpp)
 target_compile_definitions(test_control PRIVATE
   TELEOP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 
