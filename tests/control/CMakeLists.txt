@@ -13,6 +13,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   blocks/head_controller_test.cpp
   blocks/clutch_test.cpp
   blocks/torso_controller_test.cpp
+  blocks/base_controller_test.cpp
   blocks/pad_mapping_test.cpp
   blocks/tracking_monitor_test.cpp
   blocks/link_watchdog_test.cpp
