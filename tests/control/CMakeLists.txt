@@ -12,6 +12,9 @@ teleop_add_test(test_control EMBEDDED SOURCES
   # The blocks on their own, without a Core.
   blocks/head_controller_test.cpp
   blocks/clutch_test.cpp
+  blocks/arm_ik_schedule_test.cpp
+  blocks/arm_ik_schedule_sliced_test.cpp
+  blocks/arm_ik_schedule_tiago_test.cpp
   blocks/arm_homing_test.cpp
   blocks/torso_controller_test.cpp
   blocks/base_controller_test.cpp
