@@ -10,7 +10,21 @@ teleop_add_test(test_control EMBEDDED SOURCES
   device_assist_test.cpp
   safety_test.cpp
   golden_test.cpp
-  property_test.cpp)
+  property_test.cpp
+  # The blocks on their own, without a Core.
+  blocks/head_controller_test.cpp
+  blocks/clutch_test.cpp
+  blocks/arm_ik_schedule_test.cpp
+  blocks/arm_ik_schedule_sliced_test.cpp
+  blocks/arm_ik_schedule_tiago_test.cpp
+  blocks/arm_homing_test.cpp
+  blocks/torso_controller_test.cpp
+  blocks/base_controller_test.cpp
+  blocks/pad_mapping_test.cpp
+  blocks/tracking_monitor_test.cpp
+  blocks/link_watchdog_test.cpp
+  blocks/hand_speed_test.cpp
+  blocks/countdown_test.cpp)
 target_compile_definitions(test_control PRIVATE
   TELEOP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden" TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
