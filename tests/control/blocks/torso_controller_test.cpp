@@ -103,7 +103,7 @@ TEST(TorsoController, APressLandingExactlyOnTheUpperLimitIsNotALimitHit) {
   TorsoController<double> t = tiago_torso();
   t.reset(0.30);
   const TorsoOut<double> out = pad(t, kUp);
-  EXPECT_EQ(out.target_m, 0.35);
+  EXPECT_EQ(t.target(), 0.35);
   EXPECT_EQ(out.limits, 0U);
 }
 
@@ -113,7 +113,7 @@ TEST(TorsoController, APressPastTheUpperLimitClampsFlagsAndReAnchors_SoDownIsOne
   t.reset(0.32);
   const TorsoOut<double> up = pad(t, kUp);
   // THEN the target is the limit and the press is flagged
-  EXPECT_EQ(up.target_m, 0.35);
+  EXPECT_EQ(t.target(), 0.35);
   EXPECT_EQ(up.limits, io::kLimitTorso);
   EXPECT_EQ(pad(t, kNone).limits, 0U);  // the flag is the press's, not the state's
   // AND a press down moves exactly one step below the limit (0.30 m, not 0.27 m)
@@ -125,7 +125,7 @@ TEST(TorsoController, APressPastTheLowerLimitClampsAndFlags_SoUpIsOneStepAboveIt
   TorsoController<double> t = tiago_torso();
   t.reset(0.02);
   const TorsoOut<double> down = pad(t, kDown);
-  EXPECT_EQ(down.target_m, 0.0);
+  EXPECT_EQ(t.target(), 0.0);
   EXPECT_EQ(down.limits, io::kLimitTorso);
   press(t, kUp);
   EXPECT_EQ(t.target(), kStep);
@@ -220,7 +220,7 @@ TEST(TorsoController, WithoutALiftNothingMoves) {
   for (int k = 0; k < 5; ++k) {
     const TorsoOut<double> out = pad(t, k % 2 == 0 ? kUp : kNone);
     EXPECT_EQ(out.lift_m, 0.0);
-    EXPECT_EQ(out.target_m, 0.0);
+    EXPECT_EQ(t.target(), 0.0);
     EXPECT_EQ(out.limits, 0U);
   }
 }
@@ -248,7 +248,7 @@ TYPED_TEST(TorsoControllerTyped, StepsClampAndSpeedLimitHold_InEveryScalar) {
   for (int k = 0; k < 3000; ++k) {
     const TorsoOut<S> out = pad(t, k % 20 == 0 ? kUp : kNone);  // a press every 40 ms
     ASSERT_LE(d(math::abs(out.lift_m - prev)), d(max_step) + slack) << "tick " << k;
-    ASSERT_LE(d(out.target_m), d(c<S>(0.35)));
+    ASSERT_LE(d(t.target()), d(c<S>(0.35)));
     clamped = clamped || out.limits == io::kLimitTorso;
     prev = out.lift_m;
   }
