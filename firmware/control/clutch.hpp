@@ -32,17 +32,18 @@ class Clutch {
   ClutchOut step(const ClutchIn& in) noexcept {
     ClutchOut out;
     if (!in.link_alive) {
-      pause(out);
+      pause(out, true);  // the grip is not read: after the link returns it must be released
       out.engaged = engaged_;
       return out;
     }
     const bool lost = !in.tracked;
+    const bool was_engaged = engaged_;
     if (lost) {
-      pause(out);
+      pause(out, in.grip);
     }
     if (in.menu && !prev_menu_) {
       out.menu_pressed = true;
-      pause(out);  // homing: the arm must not fight the operator
+      pause(out, in.grip);  // homing: the arm must not fight the operator
     }
     bool engage_now = false;
     if (hold_mode_) {
@@ -53,11 +54,13 @@ class Clutch {
       if (want && !engaged_) {
         engage_now = true;
       } else if (!want && engaged_) {
-        pause(out);
+        pause(out, in.grip);
       }
     } else if (in.grip && !prev_grip_) {
-      if (engaged_) {
-        pause(out);
+      // The press toggles the state the tick began with: on an engaged arm it pauses, even
+      // when the menu or a tracking loss paused it first in this tick.
+      if (was_engaged) {
+        pause(out, in.grip);
       } else if (!lost) {
         engage_now = true;
       }
@@ -75,8 +78,10 @@ class Clutch {
   bool engaged() const noexcept { return engaged_; }
 
  private:
-  void pause(ClutchOut& out) noexcept {
-    if (engaged_ && hold_mode_) {
+  /// `grip_held`: the grip is (or may be) down, so the dead-man must see a release before
+  /// it engages again; a pause caused by the release itself needs none.
+  void pause(ClutchOut& out, bool grip_held) noexcept {
+    if (engaged_ && hold_mode_ && grip_held) {
       need_release_ = true;
     }
     engaged_ = false;

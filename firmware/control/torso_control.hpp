@@ -46,7 +46,15 @@ class TorsoController {
 
   TorsoOut<S> step(const TorsoIn<S>& in) noexcept {
     TorsoOut<S> out;
-    if (has_lift_ && in.usable) {
+    if (!in.usable) {
+      // Hold: the lift stops where it is and the target with it, so that a link that comes
+      // back does not resume a ramp the operator no longer supervises.
+      anchor_ = cmd_;
+      steps_ = 0;
+      out.lift_m = cmd_;
+      return out;
+    }
+    if (has_lift_) {
       const bool vertical =
           in.right_pad == PadDirection::kUp || in.right_pad == PadDirection::kDown;
       bool fire = false;

@@ -149,8 +149,6 @@ TEST(Clutch, ResetPauses_AndAGripHeldAcrossItIsNotANewPress) {
 }
 
 TEST(Clutch, ToggleGripPressOnTheMenuTick_PausesAnEngagedArm) {
-  GTEST_SKIP() << "suspected bug: on an engaged arm a grip edge on the menu's tick re-engages "
-                  "(menu pause, then the grip edge sees a paused arm), cancelling the homing";
   Clutch c(ClutchMode::kToggle);
   click(c);
   // WHEN grip and menu go down in the same sample
@@ -235,8 +233,6 @@ TEST(Clutch, HoldAfterAReleaseOfTwoTicksEngagesOnTheNextPress) {
 }
 
 TEST(Clutch, HoldAfterAReleaseOfOneTickEngagesOnTheNextPress) {
-  GTEST_SKIP() << "suspected bug: the release tick's own pause sets need_release_ after the "
-                  "release cleared it, so a press right after a one-tick release is ignored";
   Clutch c(ClutchMode::kHold);
   c.step(live(true));
   EXPECT_TRUE(c.step(live(false)).paused);

@@ -185,9 +185,11 @@ TEST(TorsoController, UnusableInputReadsNoEdge_SoAPressHeldAcrossItFiresOnce) {
   t.reset(0.1);
   pad(t, kUp);
   ASSERT_DOUBLE_EQ(t.target(), 0.15);
-  pad(t, kNone, false);  // the pad value is unusable: not a release
-  pad(t, kUp);
-  EXPECT_DOUBLE_EQ(t.target(), 0.15);
+  // The pad value is unusable: not a release, and the torso holds (target and command).
+  const double held = pad(t, kNone, false).lift_m;
+  EXPECT_EQ(t.target(), held);
+  pad(t, kUp);  // still the same press: no second step
+  EXPECT_EQ(t.target(), held);
 }
 
 TEST(TorsoController, UnusableInputIgnoresAPressMadeDuringIt_ButSeesItAsNewWhenUsableAgain) {
@@ -201,8 +203,6 @@ TEST(TorsoController, UnusableInputIgnoresAPressMadeDuringIt_ButSeesItAsNewWhenU
 }
 
 TEST(TorsoController, UnusableInputHoldsTheCommand_WhenTheLinkIsLostMidRamp) {
-  GTEST_SKIP() << "suspected bug: while input is unusable (link lost) the lift keeps ramping "
-                  "to its target; docs/control-loop.md says the torso holds";
   TorsoController<double> t = tiago_torso();
   t.reset(0.0);
   pad(t, kUp);
@@ -210,6 +210,11 @@ TEST(TorsoController, UnusableInputHoldsTheCommand_WhenTheLinkIsLostMidRamp) {
   for (int k = 0; k < 10; ++k) {
     EXPECT_EQ(pad(t, kNone, false).lift_m, lift) << "lost tick " << k;
   }
+  // AND when the link comes back the old ramp does not resume: nothing moves unasked.
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(pad(t, kNone).lift_m, lift) << "back tick " << k;
+  }
+  EXPECT_EQ(t.target(), lift);
 }
 
 TEST(TorsoController, WithoutALiftNothingMoves) {
