@@ -135,7 +135,8 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   ro.seed = o.seed;
   // A recording plays for its whole length (or --seconds): its last row is held, not "done".
   ro.end_on_success = !is_csv_operator(o.op);
-  Simulation sim(scene, make_core_controller(o.profile, params.params, scene.time_limit_s), std::move(op), ro);
+  Simulation sim(scene, make_core_controller(o.profile, params.params, scene.time_limit_s),
+                 std::move(op), ro);
   sim.set_log(&log);
   ProgressBar bar(sim.duration_s());
   const auto* scripted = dynamic_cast<const ScriptedOperator*>(&sim.op());

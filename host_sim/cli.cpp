@@ -9,7 +9,6 @@
 
 #include "firmware/control/control_param_text.hpp"
 #include "firmware/profiles/profiles.hpp"
-
 #include "host_sim/controller.hpp"
 #include "host_sim/scene.hpp"
 
@@ -165,8 +164,8 @@ ParamsLoad load_params(const CliOptions& o) {
       const std::size_t eq = a.find('=');
       const std::string name = eq == std::string::npos ? a : trimmed(a.substr(0, eq));
       const std::string value = eq == std::string::npos ? "" : trimmed(a.substr(eq + 1));
-      r.error = "--param: " + describe(c, c.status == control::ParamStatus::kSyntax ? a : name,
-                                       value, r.params);
+      r.error = "--param: " +
+                describe(c, c.status == control::ParamStatus::kSyntax ? a : name, value, r.params);
       return r;
     }
   }
@@ -182,13 +181,12 @@ std::string list_params_text(const control::ControlParams& params) {
   for (const control::ParamInfo& p : control::kControlParamTable) {
     char line[512];
     std::snprintf(line, sizeof line, "%-34s %-8s %-12s %-32s %s\n", std::string(p.name).c_str(),
-                  type_text(p.type).c_str(), value_text(p, params).c_str(),
-                  range_text(p).c_str(), std::string(p.reason).c_str());
+                  type_text(p.type).c_str(), value_text(p, params).c_str(), range_text(p).c_str(),
+                  std::string(p.reason).c_str());
     out += line;
   }
   return out;
 }
-
 
 std::string params_markdown() {
   using P = control::ControlParams;
@@ -268,9 +266,8 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       p.options.list_params_markdown = true;
       continue;
     }
-    static const std::vector<std::string> kValued{"--scene", "--operator", "--seconds",
-                                                  "--seed",  "--out",      "--profile",
-                                                  "--param", "--params"};
+    static const std::vector<std::string> kValued{"--scene", "--operator", "--seconds", "--seed",
+                                                  "--out",   "--profile",  "--param",   "--params"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }

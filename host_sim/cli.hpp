@@ -19,10 +19,10 @@ struct CliOptions {
   std::string out_dir = "host_sim_out";
   double seconds = 0.0;  ///< 0: the scene's own cap [s]
   std::uint32_t seed = 1;
-  bool list_params = false;              ///< print the parameter table for the profile
-  bool list_params_markdown = false;     ///< print the table of docs/control-loop.md
-  std::string params_file;               ///< --params FILE (empty: none)
-  std::vector<std::string> param_sets;   ///< --param NAME=VALUE, in order (after the file)
+  bool list_params = false;             ///< print the parameter table for the profile
+  bool list_params_markdown = false;    ///< print the table of docs/control-loop.md
+  std::string params_file;              ///< --params FILE (empty: none)
+  std::vector<std::string> param_sets;  ///< --param NAME=VALUE, in order (after the file)
 };
 
 struct CliParse {

@@ -5,17 +5,16 @@
 // template; the implementation is control::Core<double, Profile>, nothing else.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "firmware/control/control_params.hpp"
 #include "firmware/io/command.hpp"
 #include "firmware/io/operator_input.hpp"
 #include "firmware/io/robot_state.hpp"
 #include "firmware/io/status.hpp"
 #include "firmware/io/tick_record.hpp"
-#include <optional>
-
-#include "firmware/control/control_params.hpp"
 #include "firmware/robots/robot_spec.hpp"
 
 namespace teleop::host_sim {

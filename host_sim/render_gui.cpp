@@ -92,8 +92,8 @@ void torso_gauge(cairo_t* cr, double x, double y, const io::Status<double>& s) {
 }
 
 /// The obstacle mini-map: the base in the middle, returns as dots, the red zone as a ring.
-void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footprint_m,
-             double red_m, const io::MiniMap<double>& m) {
+void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footprint_m, double red_m,
+             const io::MiniMap<double>& m) {
   const double range_m = 1.5;  // what the map shows around the base [m]
   const double k = radius_px / range_m;
   cairo_arc(cr, cx, cy, radius_px + 8, 0, 2 * M_PI);

@@ -6,8 +6,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <limits>
+#include <regex>
 #include <set>
 #include <string>
 

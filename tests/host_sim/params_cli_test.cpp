@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "host_sim/app.hpp"
 #include "firmware/control/control_param_table.hpp"
+#include "host_sim/app.hpp"
 #include "host_sim/cli.hpp"
 #include "host_sim/controller.hpp"
 
@@ -72,8 +72,8 @@ TEST(ParamsCli, EveryProfileDefault_Validates) {
 
 TEST(ParamsCli, ParamOverridesTheProfileDefault_InOrder) {
   CliOptions o;
-  o.param_sets = {"delta_arm_m=0.6", "assist.base_yaw_at_head_pan_limit=true",
-                  "delta_arm_m = 0.65", "clutch=hold"};
+  o.param_sets = {"delta_arm_m=0.6", "assist.base_yaw_at_head_pan_limit=true", "delta_arm_m = 0.65",
+                  "clutch=hold"};
   const ParamsLoad l = load_params(o);
   ASSERT_TRUE(l.ok()) << l.error;
   EXPECT_EQ(l.params.delta_arm_m, 0.65);  // the last assignment wins
@@ -145,9 +145,9 @@ TEST(ParamsCli, ListParams_ShowsTheValuesTheRunWouldUse) {
 
 TEST(ParamsCli, MeasuresJson_RecordsTheParametersOfTheRun) {
   const std::string d = temp_dir("run");
-  const AppRun r = run({"--scene", "unimanual_translation", "--seconds", "2", "--out", d,
-                        "--param", "delta_arm_m=0.6", "--param",
-                        "assist.base_yaw_at_head_pan_limit=true", "--param", "clutch=hold"});
+  const AppRun r = run({"--scene", "unimanual_translation", "--seconds", "2", "--out", d, "--param",
+                        "delta_arm_m=0.6", "--param", "assist.base_yaw_at_head_pan_limit=true",
+                        "--param", "clutch=hold"});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string j = read_file(d + "/measures.json");
   EXPECT_NE(j.find("\"delta_arm_m\": 0.6,"), std::string::npos) << j;
