@@ -194,8 +194,9 @@ class ArmController {
   S scale_, delta_arm_, limit_margin_;
   math::Vec3<S> mount_;      ///< arm_1 origin in the torso link [m]
   math::Mat3<S> torso_rot_;  ///< torso link rotation in the base frame
-  /// torso_rot_ is exactly the identity (TIAGo) and S is fixed point: hand_target skips it.
-  /// Floating point keeps the general form: with rounding, x + I*d and x + d may differ.
+  /// torso_rot_ is exactly the identity (TIAGo) and S is fixed point: hand_target skips it,
+  /// with the same bits. Floating point keeps the general form: only a microcontroller's
+  /// tick needs the three products it saves.
   bool torso_identity_ =
       math::ScalarTraits<S>::kIsFixedPoint && torso_rot_ == math::Mat3<S>::Identity();
   ArmJoints<S> q_{};
