@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -100,6 +101,9 @@ std::string describe(const control::ParamCheck& c, std::string_view name, std::s
     case ParamStatus::kNotPowerOfTwo:
       return "parameter '" + n + "' = " + std::string(value) + " must be a power of two in [" +
              num_text(c.param->min) + ", " + num_text(c.param->max) + "]";
+    case ParamStatus::kBelowOneTick:
+      return "parameter '" + n + "' (" + value_text(*c.param, params) +
+             " s) is shorter than one tick: 0 or at least 1 / tick_rate_hz";
     case ParamStatus::kOrder:
       return "parameter '" + n + "' (" + value_text(*c.param, params) + ") must be below '" +
              std::string(c.other->name) + "' (" + value_text(*c.other, params) + ")";
@@ -127,6 +131,11 @@ ParamsLoad load_params(const CliOptions& o) {
   }
   r.params = *defaults;
   if (!o.params_file.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(o.params_file, ec)) {
+      r.error = "cannot open the parameters file '" + o.params_file + "' (not a regular file)";
+      return r;
+    }
     std::ifstream f(o.params_file, std::ios::binary);
     if (!f.is_open()) {
       r.error = "cannot open the parameters file '" + o.params_file + "'";
@@ -141,13 +150,7 @@ ParamsLoad load_params(const CliOptions& o) {
     const std::string s = text.str();
     const control::ParamFileCheck c = control::apply_param_text(r.params, s);
     if (!c.ok()) {
-      // Re-read the failing line for the message.
-      std::string_view rest = s;
-      for (std::size_t i = 1; i < c.line; ++i) {
-        rest.remove_prefix(rest.find('\n') + 1);
-      }
-      std::string_view line = rest.substr(0, rest.find('\n'));
-      line = line.substr(0, line.find('#'));
+      const std::string_view line = c.text;
       const std::size_t eq = line.find('=');
       const std::string name = trimmed(eq == std::string_view::npos ? line : line.substr(0, eq));
       const std::string value = eq == std::string_view::npos ? "" : trimmed(line.substr(eq + 1));
@@ -221,7 +224,11 @@ std::string params_markdown() {
     for (const Column& c : cols) {
       out.append(" ").append(value_text(p, c.params)).append(" |");
     }
-    out.append(" ").append(p.reason).append(" |\n");
+    std::string why(p.reason);
+    for (std::size_t k = why.find('|'); k != std::string::npos; k = why.find('|', k + 2)) {
+      why.replace(k, 1, "\\|");  // a pipe would end the Markdown cell
+    }
+    out.append(" ").append(why).append(" |\n");
   }
   return out;
 }

@@ -33,7 +33,6 @@ void rounded(cairo_t* cr, double x, double y, double w, double h, double r) {
   cairo_close_path(cr);
 }
 
-/// One arm's panel: ACTIVE / PAUSED, gripper, extension and its warning.
 /// A threshold as the GUI prints it ("0.7", "0.55").
 std::string short_num(double v) {
   char buf[32];
@@ -41,6 +40,7 @@ std::string short_num(double v) {
   return buf;
 }
 
+/// One arm's panel: ACTIVE / PAUSED, gripper, extension and its warning (above delta_arm_m).
 void arm_panel(cairo_t* cr, double x, double y, const char* name, const io::ArmStatus<double>& a,
                double delta_arm_m) {
   rounded(cr, x, y, 220, 92, 10);

@@ -53,11 +53,12 @@ class ArmController {
   ArmController(const robots::RobotSpec& spec, std::size_t side, const ControlParams& p,
                 double period_s) noexcept
       : clutch_(p.clutch),
-        schedule_(spec.arms[side], steps(spec, side, p.arm_velocity_scale * period_s),
+        schedule_(spec.arms[side], steps(spec, side, p.arm_velocity_scale, period_s),
                   math::from_double<S>(p.arm_max_ik_jump_rad),
                   p.arm_ik_period_ticks < 1 ? 1 : p.arm_ik_period_ticks,
                   p.arm_ik_work_per_tick < 0 ? 0 : p.arm_ik_work_per_tick),
-        homing_(home_pose(spec, side), steps(spec, side, p.home_velocity_scale * period_s)),
+        homing_(home_pose(spec, side, schedule_.ik().chain()),
+                steps(spec, side, p.home_velocity_scale, period_s)),
         forward_extension_(p.extension_measure == ExtensionMeasure::kForward),
         scale_(math::from_double<S>(p.arm_motion_scale)),
         delta_arm_(math::from_double<S>(p.delta_arm_m)),
@@ -147,25 +148,24 @@ class ArmController {
  private:
   const auto& chain() const noexcept { return schedule_.ik().chain(); }
 
-  /// Per-joint step [rad per tick]: max velocity times `scale_times_period` [s].
-  static ArmJoints<S> steps(const robots::RobotSpec& spec, std::size_t side,
-                            double scale_times_period) noexcept {
+  /// Per-joint step [rad per tick]: max velocity x `scale` x `period_s`.
+  static ArmJoints<S> steps(const robots::RobotSpec& spec, std::size_t side, double scale,
+                            double period_s) noexcept {
     ArmJoints<S> s{};
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
-      s[j] =
-          math::from_double<S>(spec.arms[side].joints[j].max_velocity_radps * scale_times_period);
+      s[j] = math::from_double<S>(spec.arms[side].joints[j].max_velocity_radps * scale * period_s);
     }
     return s;
   }
 
-  /// The start pose, clamped into the soft limits.
-  static ArmJoints<S> home_pose(const robots::RobotSpec& spec, std::size_t side) noexcept {
+  /// The start pose, clamped into the solver's soft limits.
+  template <class Chain>
+  static ArmJoints<S> home_pose(const robots::RobotSpec& spec, std::size_t side,
+                                const Chain& chain) noexcept {
     ArmJoints<S> h{};
     for (std::size_t j = 0; j < robots::kArmJoints; ++j) {
-      const auto& js = spec.arms[side].joints[j];
-      h[j] = math::clamp(math::from_double<S>(spec.home_q_rad[side][j]),
-                         math::from_double<S>(js.soft_lower_rad()),
-                         math::from_double<S>(js.soft_upper_rad()));
+      h[j] = math::clamp(math::from_double<S>(spec.home_q_rad[side][j]), chain.lower(j),
+                         chain.upper(j));
     }
     return h;
   }

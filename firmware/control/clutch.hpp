@@ -32,7 +32,8 @@ class Clutch {
   ClutchOut step(const ClutchIn& in) noexcept {
     ClutchOut out;
     if (!in.link_alive) {
-      pause(out, true);  // the grip is not read: after the link returns it must be released
+      pause(out, true);  // the grip is not read: a dead-man held through the loss must be
+                         // released before it engages again
       out.engaged = engaged_;
       return out;
     }

@@ -81,14 +81,14 @@ inline constexpr std::array kControlParamTable{
     TELEOP_PARAM_B(vive_base_pad_needs_click,
                    "a thumb resting on the Vive pad must not drive the base"),
     TELEOP_PARAM_D(
-        input_timeout_s, "s", 0.01, 1.0,
+        input_timeout_s, "s", 0.05, 1.0,
         "no new sample this long: link lost, base stops (MoveIt Servo's 0.1 s command timeout)"),
-    TELEOP_PARAM_D(tracking_jump_m, "m", 0.01, 1.0,
-                   "a hand moves < 1 cm per 2 ms tick; a larger jump is a tracking glitch "
+    TELEOP_PARAM_D(tracking_jump_m, "m", 0.05, 1.0,
+                   "a larger move between two samples is a tracking glitch: 5 m/s at 50 Hz "
                    "(released code: 0.15 m)"),
     TELEOP_PARAM_D(
         quaternion_tolerance, "-", 1e-6, 0.1,
-        "on |q|^2 - 1: runtimes deliver ~1e-7 in float; 1e-3 still catches corrupted packets"),
+        "on the squared norm minus 1: runtimes deliver ~1e-7 in float; 1e-3 catches corrupted packets"),
     TELEOP_PARAM_D(head_offset_rad, "rad", -1.0, 1.0,
                    "theta_offset: the head looks 30 deg below the operator's gaze (Table I)"),
     TELEOP_PARAM_D(
@@ -179,6 +179,7 @@ enum class ParamStatus : std::uint8_t {
   kNotPowerOfTwo,  ///< arm_ik_period_ticks must be a power of two
   kOrder,          ///< a pair that must be ordered is not (e.g. press off >= press on)
   kSyntax,         ///< a parameters file line is not `name = value`
+  kBelowOneTick,   ///< a non-zero interval shorter than one tick (it would round to none)
 };
 
 /// The first problem found, naming the parameter (and the other one of an ordered pair).
@@ -236,6 +237,11 @@ constexpr ParamCheck validate_params(const ControlParams& p) noexcept {
       c.param = &info;
       return c;
     }
+  }
+  if (p.torso_repeat_interval_s != 0.0 && p.torso_repeat_interval_s * p.tick_rate_hz < 1.0) {
+    c.status = ParamStatus::kBelowOneTick;
+    c.param = find_param("torso_repeat_interval_s");
+    return c;
   }
   for (const auto& pair : param_detail::kOrdered) {
     const ParamInfo* lo = find_param(pair[0]);

@@ -50,8 +50,24 @@ inline bool parse_param_value(const ParamInfo& param, std::string_view text, dou
     return false;
   }
   const char* end = text.data() + text.size();
+  if (param.type == ParamType::kInt) {
+    long n = 0;
+    const auto r = std::from_chars(text.data(), end, n);
+    if (text.empty() || r.ptr != end || r.ec == std::errc::invalid_argument) {
+      return false;
+    }
+    // Too large for a long: a value, but out of any range.
+    out = r.ec == std::errc() ? static_cast<double>(n) : param.max + 1.0;
+    return true;
+  }
   const auto r = std::from_chars(text.data(), end, out);
-  return !text.empty() && r.ec == std::errc() && r.ptr == end;
+  if (text.empty() || r.ptr != end || r.ec == std::errc::invalid_argument) {
+    return false;
+  }
+  if (r.ec == std::errc::result_out_of_range) {
+    out = param.max + 1.0;  // a number, beyond every range (1e999 or 1e-999 alike: refused)
+  }
+  return true;
 }
 
 /// Sets `name` to `value` in `p` when both are good; `p` is unchanged otherwise.
@@ -91,16 +107,26 @@ inline ParamCheck set_param_assignment(ControlParams& p, std::string_view assign
 struct ParamFileCheck {
   ParamCheck check;
   std::size_t line = 0;
+  std::string_view text;  ///< the bad line as written (comment and line end removed)
   bool ok() const noexcept { return check.ok(); }
 };
 
 inline ParamFileCheck apply_param_text(ControlParams& p, std::string_view text) noexcept {
   ParamFileCheck r;
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") {
+    text.remove_prefix(3);  // a UTF-8 byte-order mark is not part of the first name
+  }
   std::size_t line_no = 0;
   while (!text.empty()) {
-    const std::size_t nl = text.find('\n');
+    // Lines end in LF, CRLF or a lone CR.
+    const std::size_t nl = text.find_first_of("\r\n");
     std::string_view line = text.substr(0, nl);
-    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    std::size_t skip = nl == std::string_view::npos ? text.size() : nl + 1;
+    if (nl != std::string_view::npos && text[nl] == '\r' && nl + 1 < text.size() &&
+        text[nl + 1] == '\n') {
+      ++skip;
+    }
+    text.remove_prefix(skip);
     ++line_no;
     const std::size_t hash = line.find('#');
     if (hash != std::string_view::npos) {
@@ -113,6 +139,7 @@ inline ParamFileCheck apply_param_text(ControlParams& p, std::string_view text) 
     r.check = set_param_assignment(p, line);
     if (!r.check.ok()) {
       r.line = line_no;
+      r.text = line;
       return r;
     }
   }
@@ -128,7 +155,11 @@ inline std::size_t format_param_value(const ParamInfo& param, const ControlParam
   if (param.type == ParamType::kBool) {
     word = v != 0.0 ? "true" : "false";
   } else if (param.type == ParamType::kEnum) {
-    word = param.choices[static_cast<std::size_t>(v)];
+    const std::size_t i = static_cast<std::size_t>(v);
+    if (!(v >= 0.0) || i >= param.choices.size()) {
+      return 0;  // not one of the enum's values
+    }
+    word = param.choices[i];
   }
   if (!word.empty()) {
     if (word.size() > out.size()) {

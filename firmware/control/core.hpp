@@ -85,7 +85,13 @@ class Core {
     f.new_sample = link.new_sample;
     const MappedInput<S> m = mapper_.step(in);
 
-    // Head (free-form).
+    // Head (free-form). While the link is down the samples are stale: each monitor forgets
+    // its reference, so the first sample after reconnection is never taken for a jump.
+    if (!f.link_alive) {
+      head_tracking_.forget();
+      hand_tracking_[0].forget();
+      hand_tracking_[1].forget();
+    }
     f.head_tracked = head_tracking_.step(m.head);
     f.head = head_.step(HeadIn<S>{m.head.pose.rotation, f.head_tracked && f.link_alive});
 
@@ -104,7 +110,7 @@ class Core {
     const PadDirection dir = classify_pad(right.pad, right.pad_pressed, margin_);
 
     // Torso (constrained).
-    f.torso = torso_.step(TorsoIn<S>{dir, f.link_alive && f.pads_valid});
+    f.torso = torso_.step(TorsoIn<S>{dir, f.link_alive && f.pads_valid, base_must_stop(f)});
 
     // Safety-aware damping: an arm extended beyond delta_arm, or the torso above
     // delta_torso in the lift-joint coordinate.
@@ -156,6 +162,11 @@ class Core {
     return valid;
   }
 
+  /// The link is lost, or the pads have been invalid for longer than the link timeout.
+  bool base_must_stop(const TickFacts<S>& f) const noexcept {
+    return !f.link_alive || timeout_ticks_ < invalid_pad_ticks_;
+  }
+
   BaseIn<S> base_input(const MappedInput<S>& m, PadDirection dir,
                        const TickFacts<S>& f) const noexcept {
     const MappedHand<S>& left = m.hands[robots::kLeft];
@@ -165,7 +176,7 @@ class Core {
     bi.right_pad = dir;
     bi.right_x = m.hands[robots::kRight].pad[0];
     bi.damping = f.damping;
-    bi.stop = !f.link_alive || timeout_ticks_ < invalid_pad_ticks_;
+    bi.stop = base_must_stop(f);
     bi.hold = !f.pads_valid;
     if (params_.assist.base_yaw_at_head_pan_limit && (f.head.limits & io::kLimitHeadPan) != 0U) {
       // Turn toward where the operator looks: the pan the head cannot follow.

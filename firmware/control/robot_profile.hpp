@@ -6,6 +6,7 @@
 #include <concepts>
 
 #include "firmware/control/arm_ik_concept.hpp"
+#include "firmware/control/control_param_table.hpp"
 #include "firmware/control/control_params.hpp"
 #include "firmware/robots/robot_spec.hpp"
 
@@ -17,7 +18,6 @@ concept RobotProfile = requires {
   { P::kSpec } -> std::convertible_to<const robots::RobotSpec&>;
   { P::kDefaultParams } -> std::convertible_to<ControlParams>;
   typename P::template ArmIk<S>;
-}
-&&ArmIk<typename P::template ArmIk<S>, S>;
+} && ArmIk<typename P::template ArmIk<S>, S> && validate_params(P::kDefaultParams).ok();
 
 }  // namespace teleop::control

@@ -16,7 +16,8 @@ namespace teleop::control {
 template <class S>
 struct TorsoIn {
   PadDirection right_pad = PadDirection::kNone;
-  bool usable = false;  ///< link alive and pad values valid: otherwise hold, no new edge
+  bool usable = false;  ///< link alive and pad values valid: otherwise no new edge is read
+  bool stop = false;    ///< link lost (or pads invalid too long): hold command and target
 };
 
 template <class S>
@@ -46,15 +47,16 @@ class TorsoController {
 
   TorsoOut<S> step(const TorsoIn<S>& in) noexcept {
     TorsoOut<S> out;
-    if (!in.usable) {
-      // Hold: the lift stops where it is and the target with it, so that a link that comes
-      // back does not resume a ramp the operator no longer supervises.
+    if (in.stop) {
+      // The lift stops where it is and the target with it, so that a link that comes back
+      // does not resume a ramp the operator no longer supervises.
       anchor_ = cmd_;
       steps_ = 0;
+      held_ = 0;
       out.lift_m = cmd_;
       return out;
     }
-    if (has_lift_) {
+    if (has_lift_ && in.usable) {
       const bool vertical =
           in.right_pad == PadDirection::kUp || in.right_pad == PadDirection::kDown;
       bool fire = false;

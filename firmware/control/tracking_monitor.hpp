@@ -15,6 +15,9 @@ class TrackingMonitor {
   /// `jump_m`: the largest move between two consecutive tracked samples [m].
   explicit TrackingMonitor(S jump_m) noexcept : jump_m_(jump_m) {}
 
+  /// The next usable sample starts afresh (never a jump).
+  void forget() noexcept { has_last_ = false; }
+
   /// True when `p` is usable and did not jump. An unusable sample forgets the reference, so
   /// the first sample after a loss is never a jump.
   bool step(const MappedPose<S>& p) noexcept {

@@ -248,3 +248,70 @@ TEST(ParamCore, TickRate_SetsThePeriodAndTheWatchdog) {
 
 }  // namespace
 }  // namespace teleop::control
+
+namespace teleop::control {
+namespace {
+
+TEST(ParamText, ValuesBeyondDoubleOrLong_AreOutOfRangeNotGarbage) {
+  ControlParams c = profiles::kTiagoParams;
+  EXPECT_EQ(set_param(c, "delta_arm_m", "1e999").status, ParamStatus::kOutOfRange);
+  EXPECT_EQ(set_param(c, "delta_arm_m", "-1e999").status, ParamStatus::kOutOfRange);
+  EXPECT_EQ(set_param(c, "arm_ik_work_per_tick", "99999999999999999999999").status,
+            ParamStatus::kOutOfRange);
+  EXPECT_EQ(c.delta_arm_m, profiles::kTiagoParams.delta_arm_m);
+}
+
+TEST(ParamText, IntegersMustBeWrittenAsIntegers) {
+  ControlParams c = profiles::kTiagoParams;
+  EXPECT_EQ(set_param(c, "arm_ik_period_ticks", "2.0").status, ParamStatus::kBadValue);
+  EXPECT_EQ(set_param(c, "arm_ik_period_ticks", "2e0").status, ParamStatus::kBadValue);
+  EXPECT_TRUE(set_param(c, "arm_ik_period_ticks", " 2 ").ok());
+  EXPECT_EQ(c.arm_ik_period_ticks, 2);
+}
+
+TEST(ParamText, File_ByteOrderMarkAndEveryLineEnding) {
+  ControlParams c = profiles::kTiagoParams;
+  const ParamFileCheck r =
+      apply_param_text(c, "\xEF\xBB\xBF" "delta_arm_m = 0.6\r\ndamping_alpha = 0.3\rclutch = hold\n");
+  ASSERT_TRUE(r.ok()) << static_cast<int>(r.check.status) << " line " << r.line;
+  EXPECT_EQ(c.delta_arm_m, 0.6);
+  EXPECT_EQ(c.damping_alpha, 0.3);
+  EXPECT_EQ(c.clutch, ClutchMode::kHold);
+  // Line numbers count CRLF once and a lone CR once.
+  const ParamFileCheck bad = apply_param_text(c, "a_ok_line_is_not_here\r\n");
+  EXPECT_EQ(bad.line, 1U);
+  const ParamFileCheck third = apply_param_text(c, "delta_arm_m=0.6\r\n\rnope = 1\n");
+  EXPECT_EQ(third.line, 3U);
+  EXPECT_EQ(third.text, "nope = 1");
+}
+
+TEST(ParamTable, RepeatIntervalShorterThanATick_IsRefused) {
+  ControlParams c = profiles::kTiagoParams;
+  c.torso_repeat_interval_s = 0.001;  // half a tick at 500 Hz: it would round to "no repeat"
+  const ParamCheck r = validate_params(c);
+  EXPECT_EQ(r.status, ParamStatus::kBelowOneTick);
+  EXPECT_EQ(r.param->name, "torso_repeat_interval_s");
+  c.torso_repeat_interval_s = 0.002;  // exactly one tick
+  EXPECT_TRUE(validate_params(c).ok());
+}
+
+TEST(ParamTable, WatchdogAndJumpFloors_CoverAHeadsetFrame) {
+  // The lowest allowed timeout spans several frames at the slowest rig rate we serve
+  // (Vive at 50 Hz: 20 ms), so a valid setting never drops the link between samples.
+  const ParamInfo* timeout = find_param("input_timeout_s");
+  const ParamInfo* rate = find_param("tick_rate_hz");
+  ASSERT_TRUE(timeout != nullptr && rate != nullptr);
+  EXPECT_GE(timeout->min, 2 * 0.02);
+  EXPECT_GE(timeout->min * rate->min, 2.0);
+}
+
+TEST(ParamText, AnEnumValueOutsideItsNames_FormatsAsNothing) {
+  ControlParams c = profiles::kTiagoParams;
+  c.clutch = static_cast<ClutchMode>(7);
+  char buf[16];
+  EXPECT_EQ(format_param_value(*find_param("clutch"), c, buf), 0U);
+  EXPECT_EQ(validate_params(c).status, ParamStatus::kOutOfRange);
+}
+
+}  // namespace
+}  // namespace teleop::control

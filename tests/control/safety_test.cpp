@@ -55,6 +55,40 @@ TEST(Safety, StaleInputStopsTheBaseWithinOneTickOfTheTimeout) {
   EXPECT_FALSE(back.status.arms[kR].engaged);
 }
 
+TEST(Safety, LinkLostMidTorsoRamp_TheLiftHoldsAndDoesNotResumeOnReconnection) {
+  Loop<double> loop(0.0);
+  loop.run(3);
+  loop.right_pad(0.0, 1.0, true);  // one torso press up: a 0.05 m ramp of ~0.36 s
+  loop.tick();
+  loop.right_pad(0.0, 0.0, false);
+  loop.run(20);
+  for (int k = 0; k < 50; ++k) loop.tick_stale();
+  const double at_loss = loop.tick_stale().command.torso_lift_m;  // the 51st: link lost
+  ASSERT_GT(at_loss, 0.0);
+  ASSERT_LT(at_loss, 0.05);
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_EQ(loop.tick_stale().command.torso_lift_m, at_loss) << "lost tick " << k;
+  }
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_EQ(loop.tick().command.torso_lift_m, at_loss) << "tick " << k << " after reconnection";
+  }
+  EXPECT_EQ(loop.core.torso_target_m(), at_loss);
+}
+
+TEST(Safety, AHandMovedDuringALinkLoss_IsNotATrackingLossOnReconnection) {
+  Loop<double> loop(0.0);
+  loop.run(5);
+  for (int k = 0; k < 60; ++k) loop.tick_stale();  // the link is lost
+  loop.move_hand(kR, 0.0, 0.0, -0.4);              // the operator stepped forward meanwhile
+  loop.move_hand(kL, 0.3, 0.0, 0.0);
+  const auto back = loop.tick();
+  EXPECT_EQ(back.status.input_flags & (io::kInputTrackingLostLeft | io::kInputTrackingLostRight),
+            0U);
+  EXPECT_EQ(back.status.input_flags & io::kInputLost, 0U);
+  loop.click_grip(kR);  // and the arm engages on the first press
+  EXPECT_TRUE(loop.last.status.arms[kR].engaged);
+}
+
 TEST(Safety, InvalidHandPoseHoldsThatArmAndRaisesItsFlag) {
   for (int field = 0; field < 7; ++field) {
     Loop<double> loop(0.0);

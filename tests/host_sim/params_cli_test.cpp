@@ -120,6 +120,10 @@ TEST(ParamsCli, BadParamsFile_NamesTheFileAndLine) {
   std::ofstream(d + "/q.txt") << "\n\ndamping_alpha = 2\n";
   expect_bad({"--params", d + "/q.txt"}, "q.txt:3: parameter 'damping_alpha' = 2 is out of range");
   expect_bad({"--params", d + "/missing.txt"}, "cannot open the parameters file");
+  expect_bad({"--params", d}, "not a regular file");
+  std::ofstream(d + "/cr.txt") << "delta_arm_m = 0.6\rbogus\rclutch = hold\r";
+  expect_bad({"--params", d + "/cr.txt"}, "cr.txt:2: expected 'name = value', got 'bogus'");
+  expect_bad({"--param", "torso_repeat_interval_s=0.001"}, "shorter than one tick");
 }
 
 TEST(ParamsCli, ListParams_ShowsTheValuesTheRunWouldUse) {

@@ -47,6 +47,11 @@ cases = {
                         "hal may not include host_sim"),
     "firmware -> tests": ("firmware/kinematics/k.hpp", '#include "tests/support/x.hpp"\n',
                           "in no module"),
+    "angle brackets": ("firmware/io/s.hpp", "#include <hal/hal.hpp>\n", "use quotes"),
+    "relative path": ("firmware/io/r.hpp", '#include "../../hal/hal.hpp"\n', "relative include"),
+    "file in no module": ("firmware/loose.hpp", "#include <array>\n", "in no module"),
+    "other extension": ("firmware/math/impl.ipp", '#include "firmware/control/core.hpp"\n',
+                        "math may not include control"),
 }
 for what, (rel, text, expect) in cases.items():
     with tempfile.TemporaryDirectory() as d:
@@ -54,7 +59,8 @@ for what, (rel, text, expect) in cases.items():
         tree(root, {rel: text, "firmware/measures/m.hpp": "", "tests/support/x.hpp": ""})
         code, out = run(root)
         line = "2" if text.startswith("\n") else "1"
-        if code != 1 or expect not in out or f"{rel}:{line}:" not in out:
+        where = f"{rel}:" if what == "file in no module" else f"{rel}:{line}:"
+        if code != 1 or expect not in out or where not in out:
             failures.append(f"{what}: exit {code}, output: {out!r}")
 for f in failures:
     print("FAIL", f)

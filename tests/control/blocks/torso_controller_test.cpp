@@ -33,8 +33,8 @@ TorsoController<S> tiago_torso(double repeat_s = 0.0) {
 }
 
 template <class S>
-TorsoOut<S> pad(TorsoController<S>& t, PadDirection dir, bool usable = true) {
-  return t.step(TorsoIn<S>{dir, usable});
+TorsoOut<S> pad(TorsoController<S>& t, PadDirection dir, bool usable = true, bool stop = false) {
+  return t.step(TorsoIn<S>{dir, usable, stop});
 }
 
 /// One press: the direction for a tick, then the pad released for a tick.
@@ -185,11 +185,20 @@ TEST(TorsoController, UnusableInputReadsNoEdge_SoAPressHeldAcrossItFiresOnce) {
   t.reset(0.1);
   pad(t, kUp);
   ASSERT_DOUBLE_EQ(t.target(), 0.15);
-  // The pad value is unusable: not a release, and the torso holds (target and command).
-  const double held = pad(t, kNone, false).lift_m;
-  EXPECT_EQ(t.target(), held);
-  pad(t, kUp);  // still the same press: no second step
-  EXPECT_EQ(t.target(), held);
+  pad(t, kNone, false);  // the pad value is unusable: not a release
+  pad(t, kUp);
+  EXPECT_DOUBLE_EQ(t.target(), 0.15);
+}
+
+TEST(TorsoController, AnUnusablePadSampleDoesNotStopTheRamp) {
+  // GIVEN a ramp under way, WHEN one pad sample is invalid (the link is alive), THEN the
+  // lift goes on toward the operator's target: a glitch is not a stop.
+  TorsoController<double> t = tiago_torso();
+  t.reset(0.0);
+  pad(t, kUp);
+  const double before = pad(t, kNone).lift_m;
+  EXPECT_GT(pad(t, kNone, false).lift_m, before);
+  EXPECT_DOUBLE_EQ(t.target(), 0.05);
 }
 
 TEST(TorsoController, UnusableInputIgnoresAPressMadeDuringIt_ButSeesItAsNewWhenUsableAgain) {
@@ -202,13 +211,13 @@ TEST(TorsoController, UnusableInputIgnoresAPressMadeDuringIt_ButSeesItAsNewWhenU
   EXPECT_DOUBLE_EQ(t.target(), 0.15);
 }
 
-TEST(TorsoController, UnusableInputHoldsTheCommand_WhenTheLinkIsLostMidRamp) {
+TEST(TorsoController, StopHoldsTheCommand_WhenTheLinkIsLostMidRamp) {
   TorsoController<double> t = tiago_torso();
   t.reset(0.0);
   pad(t, kUp);
   const double lift = pad(t, kNone).lift_m;  // 2 ticks into a 358-tick ramp
   for (int k = 0; k < 10; ++k) {
-    EXPECT_EQ(pad(t, kNone, false).lift_m, lift) << "lost tick " << k;
+    EXPECT_EQ(pad(t, kNone, false, true).lift_m, lift) << "lost tick " << k;
   }
   // AND when the link comes back the old ramp does not resume: nothing moves unasked.
   for (int k = 0; k < 10; ++k) {
