@@ -28,7 +28,6 @@ class G1ArmIk {
 
   /// DLS steps from each seed.
   static constexpr int kIterations = 16;
-  /// Seeds at most: q_prev, the model at psi_prev, the model at 7 more arm angles.
   /// Extra steps for a seed that ended within kPolishRadiusM [m, weighted] of the target.
   static constexpr int kPolishIterations = 8;
   static constexpr double kPolishRadiusM = 1e-3;

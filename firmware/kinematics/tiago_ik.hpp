@@ -1,5 +1,5 @@
 #pragma once
-// Analytic IK of the TIAGo arm (family R-2R-R-3R; issue 2, derivation in docs/ik_tiago.md).
+// Analytic IK of the TIAGo arm (family R-2R-R-3R; derivation in docs/ik_tiago.md).
 // q1 is the free parameter: for a fixed q1 the other six joints have a closed form with up
 // to 8 branches (tiago_ik_detail.hpp). The redundancy is resolved by a bounded,
 // deterministic 1-D search over q1 that starts at the previous q1:
@@ -64,8 +64,7 @@ class TiagoArmIk {
       n *= 2;
     }
     config_.scan_intervals = n;
-    range_ = geo_.hi[0] - geo_.lo[0];
-    step_ = range_ / math::from_double<S>(config_.scan_intervals);
+    step_ = (geo_.hi[0] - geo_.lo[0]) / math::from_double<S>(config_.scan_intervals);
     band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
@@ -267,9 +266,9 @@ class TiagoArmIk {
   /// 1. Warm: the branch q_prev is on, at q_prev's q1 (one branch's work). q1 stays where
   ///    it is until a limit or the reach boundary comes within limit_band_rad: a target
   ///    that moved along a path with q1 fixed is tracked exactly, a still one keeps the arm
-  ///    still, and the other joints take the motion.
-  ///    (A minimum-joint-motion step on q1 was tried: 1.5 us more per tick, and it drifts
-  ///    q1 so that paths through the wrist singularity pass near it instead of through it.)
+  ///    still, and the other joints take the motion. (q1 is not stepped toward least joint
+  ///    motion: that drifts q1, and paths through the wrist singularity then pass near it
+  ///    instead of through it.)
   [[gnu::noinline]] void warm_step(Job& j) const noexcept {
     j.spent_ = 1;
     j.warm_ = tiago_ik_detail::solve_nearest(geo_, j.target_, j.seed_[0], j.seed_);
@@ -322,7 +321,7 @@ class TiagoArmIk {
   ///    little and a joint limit or the reach boundary came within `limit_band_rad` of
   ///    score); the first qualifying step is pulled back toward q_prev[0] by bisection,
   ///    keeping min(band, its score). Near a limit q1 so follows the band's edge every tick
-  ///    instead of sticking and slipping (a stick-slip q1 made the other joints alternate).
+  ///    instead of sticking and slipping (a stick-slip q1 makes the other joints alternate).
   ///    Both sides at each k: when both qualify, the pulled answer nearest q_prev wins
   ///    (taking the first side would let q1 zig-zag between the two band edges). One step:
   ///    one side of one k.
@@ -721,7 +720,6 @@ class TiagoArmIk {
   S band_{};
   S warm_jump_{};
   S local_step_{};
-  S range_{};
   S rotation_tol_{};
   S golden_ratio_{};
   DlsConfig<S> dls_{};

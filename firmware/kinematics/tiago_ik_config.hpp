@@ -8,7 +8,7 @@
 
 namespace teleop::kinematics {
 
-/// The fixed bounds of the q1 search. The defaults reach the figures. Worst case:
+/// The fixed bounds of the q1 search (docs/ik_tiago.md has what the defaults give). Worst case:
 /// (1 + 2 local_steps + 2 bisection_steps) + 8 (scan_intervals + 2) + golden_candidates
 /// (golden_steps + 2) branch evaluations, then dls_iterations DLS steps.
 struct TiagoIkConfig {

@@ -42,7 +42,6 @@ struct Geometry {
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
-  S a67;                        ///< h6.h7: the wrist's second circle is fixed
   std::array<S, 7> lo{}, hi{};  ///< soft limits [rad]
   S degenerate;                 ///< |k x p| / |p| below this: the angle is free
 };
@@ -97,7 +96,6 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   g.n23 = g.h[1].cross(g.h[2]);
   g.c56 = g.h[4].dot(g.h[5]);
   g.n56 = g.h[4].cross(g.h[5]);
-  g.a67 = g.h[5].dot(g.h[6]);
   g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
   return g;
 }
@@ -128,15 +126,16 @@ S circle_angle(const V3<S>& p, const V3<S>& q, const V3<S>& k, S fallback, S deg
   return math::atan2(k.dot(pp.cross(qp)), pp.dot(qp));
 }
 
-/// The two meeting points x of the circles {rot(k1, .) p1} and {rot(k2, .) p2}, |p1| = |p2|,
-/// (subproblem 2 through the common sphere). `reach` >= 0 when they meet (dimensionless:
-/// gamma^2 / |p|^2); below 0 the circles miss and both x are the nearest point.
+/// Where two circles meet (circle_points).
 template <class S>
 struct CirclePoints {
   std::array<V3<S>, 2> x;
-  S reach;
+  S reach;  ///< gamma^2 / |p|^2: >= 0 when the circles meet
 };
 
+/// The two meeting points x of the circles {rot(k1, .) p1} and {rot(k2, .) p2}, |p1| = |p2|,
+/// (subproblem 2 through the common sphere; c = k1.k2 and n = k1 x k2 are the arm's
+/// constants). When the circles miss, reach < 0 and both x are the nearest point.
 template <class S>
 CirclePoints<S> circle_points(const V3<S>& p1, const V3<S>& p2, const V3<S>& k1, const V3<S>& k2,
                               S c, const V3<S>& n) noexcept {
@@ -204,6 +203,8 @@ struct ElbowStage {
   S reach;  ///< 1 - |cos(q4 - phi)| demanded; < 0: the wrist centre is out of the elbow's reach
 };
 
+/// The elbow for q1 (circle-sphere on the constants of make_geometry): one acos for both
+/// elbow angles, which the 4 branches of each share.
 template <class S>
 ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1) noexcept {
   ElbowStage<S> e;
@@ -218,14 +219,15 @@ ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1)
   return e;
 }
 
-/// The shoulder pair (q2, q3) for one elbow angle: two solutions (`only` < 2: just that
-/// one is computed, the other stays zero; the one-branch evaluations need no more).
+/// The shoulder's two (q2, q3) solutions for one elbow angle.
 template <class S>
 struct ShoulderStage {
   std::array<S, 2> q2, q3;
   S reach;
 };
 
+/// The shoulder pair (q2, q3) for the elbow angle q4: two solutions (`only` < 2: just that
+/// one is computed, the other stays zero; the one-branch evaluations need no more).
 template <class S>
 ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S q4,
                                 const Joints<S>& ref, std::size_t only = 2) noexcept {
@@ -242,13 +244,14 @@ ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S 
   return s;
 }
 
-/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
-/// (`only` < 2: just that one).
+/// The wrist's two (q5, q6, q7) solutions.
 template <class S>
 struct WristStage {
   std::array<S, 2> q5, q6, q7;
 };
 
+/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
+/// (`only` < 2: just that one).
 template <class S>
 WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
                           std::size_t only = 2) noexcept {
@@ -287,13 +290,14 @@ S distance2(const Joints<S>& a, const Joints<S>& b) noexcept {
   return d;
 }
 
-/// The target as the closed form needs it: wrist centre [m] and R1...R7 = R_t R_tool0^T.
+/// The target as the closed form needs it.
 template <class S>
 struct WristTarget {
-  V3<S> wrist;
-  M3<S> rotation;
+  V3<S> wrist;     ///< the wrist centre the target fixes [m]
+  M3<S> rotation;  ///< R1...R7 = R_t R_tool0^T
 };
 
+/// The target pose as wrist centre and joint rotation, once per solve.
 template <class S>
 WristTarget<S> wrist_target(const Geometry<S>& g, const math::Pose<S>& target) noexcept {
   return WristTarget<S>{target.translation - target.rotation * g.tool_from_wrist,
@@ -307,7 +311,10 @@ M3<S> upper_arm_rotation(const Geometry<S>& g, const M3<S>& r1, S q2, S q3, S q4
       math::rotate_columns(math::rotate_columns(r1, g.h[1], q2), g.h[2], q3), g.h[3], q4);
 }
 
-/// Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the wrist one.
+/// The complete candidate of elbow solution `ie` and shoulder solution `is`, with wrist
+/// solution `iw`, or (`iw_nearest` given) the wrist solution nearest `ref`, whose index it
+/// receives. Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the
+/// wrist one.
 template <class S>
 Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                       std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
@@ -337,14 +344,8 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   return c;
 }
 
-/// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
-/// given q1's elbow stage: half of solve_all, the step a sliced search takes. `ref`
-/// resolves the free angles at singularities. A subtree whose first joints already fail
-/// (elbow or shoulder out of reach, q4 or q2/q3 outside the limits) is not finished: its
-/// candidates keep complete = false and a score that bounds the true one from above, which
-/// is all the scan and the ranking need. Returns the number of complete candidates.
-/// The elbow solution `ie` leaves the elbow's reach or q4's limits: its 4 branches are cut
-/// at once (solve_half then costs next to nothing).
+/// True when elbow solution `ie` is out of the elbow's reach or q4's limits: its 4 branches
+/// are then cut at once, so solve_half costs next to nothing and is not a search step.
 template <class S>
 bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noexcept {
   S m4 = S(0);
@@ -352,6 +353,12 @@ bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noe
   return e.reach < S(0) || m4 < S(0);
 }
 
+/// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
+/// given q1's elbow stage: half of a sample, the step a sliced search takes. `ref` resolves
+/// the free angles at singularities. A subtree whose first joints already fail (elbow or
+/// shoulder out of reach, q4 or q2/q3 outside the limits) is not finished: its candidates
+/// keep complete = false and a score that bounds the true one from above, which is all the
+/// scan and the ranking need. Returns the number of complete candidates.
 template <class S>
 int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                std::size_t ie, const Joints<S>& ref,
@@ -412,8 +419,8 @@ Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, s
 
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
 /// branch's work. Exact for small steps, where the nearest branch is the one `ref` is on.
-// Out of line (here and elbow_reach): their stages are then not in TiagoArmIk::solve's
-// frame, which every deeper stage stacks on (docs/targets.md, the tick's stack bound).
+/// Out of line so that its stages are not in the caller's frame, which every deeper stage
+/// stacks on (docs/targets.md, the tick's stack bound).
 template <class S>
 [[gnu::noinline]] Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
                                              const Joints<S>& ref) noexcept {
@@ -438,16 +445,17 @@ template <class S>
   return assemble(g, t, q1, e, ie, sh, is, ref, &iw, iw);
 }
 
-/// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
-/// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
-/// missed for every q1 the target is out of reach whatever the other joints do; `best_q1`
-/// is then the q1 that misses it least.
+/// Whether some q1 in its range brings the wrist centre into the elbow's reach.
 template <class S>
 struct ElbowReach {
   bool reachable;
-  S best_q1;
+  S best_q1;  ///< unreachable: the q1 that misses least
 };
 
+/// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
+/// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
+/// missed for every q1 the target is out of reach whatever the other joints do. Out of line
+/// for the same reason as solve_nearest.
 template <class S>
 [[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
                                             const V3<S>& wrist_target) noexcept {

@@ -1,4 +1,4 @@
-// TIAGo profile data and the analytic TIAGo arm IK (issue 2): FK/IK round trips on random
+// TIAGo profile data and the analytic TIAGo arm IK: FK/IK round trips on random
 // in-limit configurations for both arms in double and float, continuity along target paths,
 // and the statuses and outputs for unreachable, NaN and degenerate targets.
 

@@ -123,13 +123,10 @@ class SrsCore {
 
   /// The branch (elbow index, shoulder sign, wrist sign) evaluated at arm angle psi.
   /// `violation`, when given, receives the total limit violation [rad] before clamping.
-  /// `sin_psi`/`cos_psi`, when given, spare the two trigonometric calls. `cost_bound`, when
-  /// given, stops early (an infeasible answer) once the elbow and the two middle joints
-  /// alone are already at least that far from q_prev [rad^2].
+  /// `sin_psi`/`cos_psi`, when given, spare the two trigonometric calls.
   SrsCandidate<S> evaluate(const ElbowBranch<S>& e, S psi, S sigma_s, S sigma_w,
                            const Joints& q_prev, S* violation = nullptr, const S* sin_psi = nullptr,
-                           const S* cos_psi = nullptr,
-                           const S* cost_bound = nullptr) const noexcept {
+                           const S* cos_psi = nullptr) const noexcept {
     const S sn = sin_psi != nullptr ? *sin_psi : math::sin(psi);
     const S cs = cos_psi != nullptr ? *cos_psi : math::cos(psi);
     const TripleForms<S> ps = forms_at(e.shoulder_forms, sn, cs);
@@ -137,13 +134,6 @@ class SrsCore {
     const S mid_s = shoulder_.middle_angle(ps, sigma_s, q_prev[1]);
     const S mid_w = wrist_.middle_angle(pw, sigma_w, q_prev[5]);
     SrsCandidate<S> c;
-    if (cost_bound != nullptr &&
-        !(math::square(math::clamp(mid_s, lower_[1], upper_[1]) - q_prev[1]) +
-              math::square(e.q4 - q_prev[3]) +
-              math::square(math::clamp(mid_w, lower_[5], upper_[5]) - q_prev[5]) <
-          *cost_bound)) {
-      return c;
-    }
     const std::array<S, 3> a = shoulder_.angles(e.shoulder.at(sn, cs), ps, sigma_s,
                                                 {q_prev[0], q_prev[1], q_prev[2]}, mid_s);
     const std::array<S, 3> b =
@@ -279,31 +269,6 @@ class SrsCore {
     return best;
   }
 
-  /// Among all branches at arm angle psi_prev + offset (G1 seeds): the feasible one nearest
-  /// q_prev, else the nearest clamped one.
-  SrsCandidate<S> best_at_offset(const SrsSetup<S>& s, S offset,
-                                 const Joints& q_prev) const noexcept {
-    SrsCandidate<S> best;
-    SrsCandidate<S> any;
-    bool have_any = false;
-    for (const ElbowBranch<S>& e : s.elbow) {
-      if (!e.valid) {
-        continue;
-      }
-      const S psi = math::wrap_angle(e.psi_prev + offset);
-      for (int b = 0; b < 4; ++b) {
-        const SrsCandidate<S> c =
-            evaluate(e, psi, (b & 1) == 0 ? S(1) : S(-1), (b & 2) == 0 ? S(1) : S(-1), q_prev);
-        consider(best, c);
-        if (!have_any || c.cost < any.cost) {
-          any = c;
-          have_any = true;
-        }
-      }
-    }
-    return best.feasible ? best : any;
-  }
-
   /// Branch `index` (0..7: elbow = index / 4, shoulder sign bit 0, wrist sign bit 1) at arm
   /// angle psi_prev + offset, clamped into the limits (G1 seeds); `feasible` says whether
   /// clamping was needed. An invalid elbow gives an infeasible candidate at q_prev.
@@ -318,8 +283,6 @@ class SrsCore {
     return evaluate(e, math::wrap_angle(e.psi_prev + offset), (index & 1) == 0 ? S(1) : S(-1),
                     (index & 2) == 0 ? S(1) : S(-1), q_prev);
   }
-
-  const SrsGeometry<S>& geometry() const noexcept { return g_; }
 
  private:
   static void consider(SrsCandidate<S>& best, const SrsCandidate<S>& c) noexcept {
