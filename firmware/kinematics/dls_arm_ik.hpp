@@ -7,6 +7,7 @@
 #include <array>
 
 #include "firmware/kinematics/arm_spec.hpp"
+#include "firmware/kinematics/detail/ik_input.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 
 namespace teleop::kinematics {
@@ -19,20 +20,19 @@ class DlsArmIk {
   /// Converts the spec once; solve() then does bounded work.
   explicit DlsArmIk(const ArmSpec& spec) noexcept : chain_(spec) {}
 
-  /// Joints reaching `target_in_torso_link` (tool pose), seeded at q_prev. An invalid target
-  /// (non-finite, non-orthonormal rotation) returns q_prev with kInvalidInput.
+  /// Joints reaching `target_in_torso_link` (tool pose), seeded at q_prev made finite and
+  /// clamped into the limits. An invalid target (detail/ik_input.hpp: non-finite, or not a
+  /// rotation) returns that seed with kInvalidInput.
   IkResult<S, kN> solve(const math::Pose<S>& target_in_torso_link,
                         const std::array<S, kN>& q_prev) const noexcept {
-    if (!valid(target_in_torso_link)) {
-      IkResult<S, kN> r;
-      r.q = q_prev;
-      r.status = IkStatus::kInvalidInput;
-      return r;
+    const std::array<S, kN> q0 = detail::sanitize_seed(chain_, q_prev);
+    if (!detail::valid_target(target_in_torso_link)) {
+      return detail::invalid_input_result(q0);
     }
     const DlsConfig<S> cfg{kIterations, math::from_double<S>(0.02), math::from_double<S>(0.2),
                            math::from_double<S>(0.2)};
     const IkTolerance<S> tol{math::from_double<S>(1e-4), math::from_double<S>(1e-3)};
-    return dls_refine(chain_, target_in_torso_link, q_prev, cfg, tol);
+    return dls_refine(chain_, target_in_torso_link, q0, cfg, tol);
   }
 
   const ChainKinematics<S, kN>& chain() const noexcept { return chain_; }
@@ -42,29 +42,6 @@ class DlsArmIk {
   static constexpr int kIterations = 8;
 
  private:
-  static bool valid(const math::Pose<S>& t) noexcept {
-    for (int i = 0; i < 3; ++i) {
-      if (!math::isfinite(t.translation(i))) {
-        return false;
-      }
-      for (int j = 0; j < 3; ++j) {
-        if (!math::isfinite(t.rotation(i, j))) {
-          return false;
-        }
-      }
-    }
-    const math::Mat3<S> e = t.rotation.transpose() * t.rotation - math::Mat3<S>::Identity();
-    const S tol = math::from_double<S>(1e-3);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        if (tol < math::abs(e(i, j))) {
-          return false;
-        }
-      }
-    }
-    return true;
-  }
-
   ChainKinematics<S, kN> chain_;
 };
 

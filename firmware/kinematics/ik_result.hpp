@@ -12,7 +12,7 @@ enum class IkStatus : std::uint8_t {
   kSolved = 0,                  ///< pose reached within the solver's tolerance
   kOutOfReach = 1,              ///< position unreachable: q is the nearest reachable pose
   kOrientationUnreachable = 2,  ///< position reached, orientation not within limits: nearest
-  kInvalidInput = 3,            ///< NaN/Inf or non-unit rotation: q is the previous joints
+  kInvalidInput = 3,  ///< NaN/Inf or not a rotation (detail/ik_input.hpp): q is q_prev, made safe
   /// (ArmController, bounded solvers) the search has no usable answer within this tick's
   /// work budget yet; it continues on the arm's next IK tick, and meanwhile the arm only
   /// closes on the last accepted answer.

@@ -25,6 +25,7 @@
 
 #include "firmware/kinematics/arm_spec.hpp"
 #include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/detail/ik_input.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
 #include "firmware/kinematics/tiago_ik_config.hpp"
@@ -68,16 +69,17 @@ class TiagoArmIk {
     band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
-    rotation_tol_ = math::from_double<S>(config_.max_rotation_error);
     golden_ratio_ = math::from_double<S>(0.61803398874989485);
     dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
                         math::from_double<S>(0.1), math::from_double<S>(0.2)};
   }
 
   /// target: grasping-point pose in the chain base (torso link) frame, the frame
-  /// chain().fk() answers in. q_prev: previous joints (warm) or a mid-range seed (cold);
-  /// non-finite entries are replaced by mid-range. Bounded work; the joints returned are
-  /// inside the soft limits always. The whole solve in one call: start + resume unbounded.
+  /// chain().fk() answers in, checked as every solver checks it (detail/ik_input.hpp) and
+  /// solved with its rotation re-orthonormalised. q_prev: previous joints (warm) or a
+  /// mid-range seed (cold); non-finite entries are replaced by mid-range. Bounded work; the
+  /// joints returned are inside the soft limits always. The whole solve in one call: start + resume
+  /// unbounded.
   IkResult<S, 7> solve(const math::Pose<S>& target, const Joints& q_prev) const noexcept {
     Job job;
     start(target, q_prev, job);
@@ -88,14 +90,13 @@ class TiagoArmIk {
   /// Starts a solve (see solve) in `job`, replacing any solve in progress. Checks and
   /// prepares the target only: no branch is evaluated until resume.
   void start(const math::Pose<S>& target, const Joints& q_prev, Job& job) const noexcept {
-    job.seed_ = sanitized(q_prev);
-    if (!valid_target(target, job.goal_)) {
-      job.result_ = IkResult<S, 7>{};
-      job.result_.q = job.seed_;
-      job.result_.status = IkStatus::kInvalidInput;
+    job.seed_ = detail::sanitize_seed(chain_, q_prev);
+    if (!detail::valid_target(target)) {
+      job.result_ = detail::invalid_input_result(job.seed_);
       job.stage_ = Job::Stage::kDone;
       return;
     }
+    job.goal_ = detail::orthonormalised(target);
     job.target_ = tiago_ik_detail::wrist_target(geo_, job.goal_);
     job.spent_ = 0;
     job.stage_ = Job::Stage::kWarm;
@@ -644,51 +645,6 @@ class TiagoArmIk {
     j.stage_ = Stage::kDone;
   }
 
-  Joints sanitized(const Joints& q) const noexcept {
-    Joints out{};
-    for (std::size_t i = 0; i < 7; ++i) {
-      out[i] = math::isfinite(q[i]) ? math::clamp(q[i], geo_.lo[i], geo_.hi[i])
-                                    : (geo_.lo[i] + geo_.hi[i]) / S(2);
-    }
-    return out;
-  }
-
-  /// Finite, and a rotation to within max_rotation_error; `goal` gets the target with its
-  /// rotation re-orthonormalised (one Gram-Schmidt pass), which is what is solved for.
-  bool valid_target(const math::Pose<S>& target, math::Pose<S>& goal) const noexcept {
-    for (int i = 0; i < 3; ++i) {
-      if (!math::isfinite(target.translation(i))) {
-        return false;
-      }
-      for (int j = 0; j < 3; ++j) {
-        if (!math::isfinite(target.rotation(i, j))) {
-          return false;
-        }
-      }
-    }
-    const math::Mat3<S> e = target.rotation.transpose() * target.rotation;
-    const S tol = rotation_tol_;
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        if (math::abs(e(i, j) - (i == j ? S(1) : S(0))) > tol) {
-          return false;
-        }
-      }
-    }
-    if (!(target.rotation.determinant() > S(0))) {
-      return false;
-    }
-    const math::Vec3<S> x =
-        target.rotation.col(0) / math::norm(math::Vec3<S>(target.rotation.col(0)));
-    math::Vec3<S> y = target.rotation.col(1) - x * x.dot(target.rotation.col(1));
-    y = y / math::norm(y);
-    goal.rotation.col(0) = x;
-    goal.rotation.col(1) = y;
-    goal.rotation.col(2) = x.cross(y);
-    goal.translation = target.translation;
-    return true;
-  }
-
   /// Grid index of scan sample k of 0..n, coarse to fine: n/2, n/4, 3n/4, n/8, ... (bit
   /// reversal of k; n is a power of two), then n (the upper limit) last. Integers only.
   static int bit_reversed(int k, int n) noexcept {
@@ -720,7 +676,6 @@ class TiagoArmIk {
   S band_{};
   S warm_jump_{};
   S local_step_{};
-  S rotation_tol_{};
   S golden_ratio_{};
   DlsConfig<S> dls_{};
 };

@@ -22,7 +22,6 @@ struct TiagoIkConfig {
   double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]
   /// warm: q1 moves when the score (limit margin [rad], reach) falls below this
   double limit_band_rad = 0.005;
-  double max_rotation_error = 1e-3;  ///< |R^T R - I| entries above this: kInvalidInput
   /// Per-solve budget of branch evaluations for stages 3 and 4 (a scan sample costs 1 plus
   /// its complete branches; stages 1-2 count too). When it runs out the search stops with
   /// what it has (the nearest feasible answer so far, else stage 5 from the best candidate).

@@ -1,7 +1,9 @@
 #pragma once
-// Input checks every arm solver shares: a target must be finite with an orthonormal,
-// right-handed rotation; q_prev is made finite and brought inside the limits so that even
-// garbage in gives joints inside the limits out.
+// The input policy of every arm solver (TiagoArmIk, SrsArmIk, G1ArmIk, DlsArmIk), so that
+// they accept and reject the same targets: a target must be finite, with a rotation that is
+// orthonormal to within rotation_tolerance<S>() in every entry of R^T R - I and right-handed
+// (det R > 0); q_prev is made finite and brought inside the limits, so that even garbage in
+// gives joints inside the limits out. docs/ik.md, "Input".
 
 #include <array>
 #include <cstddef>
@@ -11,15 +13,20 @@
 
 namespace teleop::kinematics::detail {
 
-/// Largest |R^T R - I| entry (and |det R - 1|) accepted as a rotation: 1e-6 in double,
-/// about 1e-4 in float (1000 epsilon).
+/// Largest |R^T R - I| entry accepted as a rotation: 1e-3, or 1000 epsilon where that is
+/// larger (Q16.16: 1000 LSB, 0.015). Loose enough for a rotation a float or fixed-point
+/// pipeline has composed and rounded, tight enough to reject anything that is not one (a
+/// scale of 1.001, a shear). Solvers that need an exact rotation re-orthonormalise it
+/// (orthonormalised below); the others solve the target as given.
 template <class S>
 constexpr double rotation_tolerance() noexcept {
-  return 1e3 * math::ScalarTraits<S>::kEpsilon > 1e-6 ? 1e3 * math::ScalarTraits<S>::kEpsilon
-                                                      : 1e-6;
+  return 1e3 * math::ScalarTraits<S>::kEpsilon > 1e-3 ? 1e3 * math::ScalarTraits<S>::kEpsilon
+                                                      : 1e-3;
 }
 
-/// True when `target` is finite and its rotation orthonormal and right-handed.
+/// True when `target` is finite and its rotation orthonormal (rotation_tolerance) and
+/// right-handed. With R^T R that near I, |det R| is near 1, so its sign alone tells a
+/// rotation from a reflection.
 template <class S>
 bool valid_target(const math::Pose<S>& target) noexcept {
   for (int i = 0; i < 3; ++i) {
@@ -42,7 +49,24 @@ bool valid_target(const math::Pose<S>& target) noexcept {
       }
     }
   }
-  return math::abs(target.rotation.determinant() - S(1)) <= tol;
+  return target.rotation.determinant() > S(0);
+}
+
+/// A valid target with its rotation re-orthonormalised (one Gram-Schmidt pass: x along the
+/// first column, y the second made normal to x, z = x cross y), for a solver whose closed
+/// form needs an exact rotation.
+template <class S>
+math::Pose<S> orthonormalised(const math::Pose<S>& target) noexcept {
+  math::Pose<S> goal;
+  const math::Vec3<S> x =
+      target.rotation.col(0) / math::norm(math::Vec3<S>(target.rotation.col(0)));
+  math::Vec3<S> y = target.rotation.col(1) - x * x.dot(target.rotation.col(1));
+  y = y / math::norm(y);
+  goal.rotation.col(0) = x;
+  goal.rotation.col(1) = y;
+  goal.rotation.col(2) = x.cross(y);
+  goal.translation = target.translation;
+  return goal;
 }
 
 /// q_prev made safe: a non-finite entry takes its joint's mid-range, then every joint is
