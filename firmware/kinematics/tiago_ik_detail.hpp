@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/subproblems.hpp"
 
 namespace teleop::kinematics::tiago_ik_detail {
 
@@ -34,11 +35,9 @@ struct Geometry {
   V3<S> tool_from_wrist;     ///< wrist centre to grasping point, in the tool frame [m]
   M3<S> tool_rotation0;      ///< tool rotation at q = 0
   V3<S> v7;                  ///< a unit vector normal to h7, to read q7
-  // Elbow (circle-sphere) constants: |rot(h4, q4) pe - qe| = d, with pe = w - p4,
-  // qe = s - p4, reduces to rho cos(q4 - phi) = k4 - d^2 / 2.
-  S elbow_rho;
-  S elbow_phi;
-  S elbow_k4;  ///< (|pe|^2 + |qe|^2) / 2 - (h4.pe)(h4.qe) [m^2]
+  /// The elbow's circle-sphere equation |rot(h4, q4) pe - qe| = d, with pe = w - p4 and
+  /// qe = s - p4, as rho cos(q4 - phi) = k0 - d^2 / 2 [m^2].
+  CircleSphereForm<S> elbow;
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
@@ -82,15 +81,7 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   }
   g.v7 = v / math::norm(v);
 
-  const V3<S> pe = g.wrist - g.p[3];
-  const V3<S> qe = g.shoulder - g.p[3];
-  const V3<S>& k = g.h[3];
-  const V3<S> pp = pe - k * k.dot(pe);
-  const S a = qe.dot(pp);
-  const S b = qe.dot(k.cross(pp));
-  g.elbow_rho = math::sqrt(a * a + b * b);
-  g.elbow_phi = math::atan2(b, a);
-  g.elbow_k4 = (pe.squaredNorm() + qe.squaredNorm()) / S(2) - k.dot(qe) * k.dot(pe);
+  g.elbow = sp3_form(V3<S>(g.wrist - g.p[3]), V3<S>(g.shoulder - g.p[3]), g.h[3]);
 
   g.c23 = g.h[1].dot(g.h[2]);
   g.n23 = g.h[1].cross(g.h[2]);
@@ -98,60 +89,6 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   g.n56 = g.h[4].cross(g.h[5]);
   g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
   return g;
-}
-
-/// Angle theta with rot(k, theta) p parallel to q in the plane normal to k (subproblem 1,
-/// for vectors already known to lie on one circle). When p lies on the axis every angle
-/// works: `fallback` is returned, which keeps the answer continuous through the singularity.
-template <class S>
-S circle_angle(const V3<S>& p, const V3<S>& q, const V3<S>& k, S fallback, S degenerate) noexcept {
-  int sign = 1;
-  const int a = math::ScalarTraits<S>::kIsFixedPoint ? math::coordinate_axis(k, sign) : -1;
-  if (a >= 0) {
-    // k = +-e_a (fixed point; see math::rotate_columns): the projections drop component a
-    // and k . (pp x qp) is one component of the cross product. The same bits as below.
-    const int u = (a + 1) % 3;
-    const int v = (a + 2) % 3;
-    if (math::square(p(u)) + math::square(p(v)) <= degenerate * degenerate * p.squaredNorm()) {
-      return fallback;
-    }
-    const S cross = p(u) * q(v) - p(v) * q(u);
-    return math::atan2(sign > 0 ? cross : -cross, p(u) * q(u) + p(v) * q(v));
-  }
-  const V3<S> pp = p - k * k.dot(p);
-  const V3<S> qp = q - k * k.dot(q);
-  if (pp.squaredNorm() <= degenerate * degenerate * p.squaredNorm()) {
-    return fallback;
-  }
-  return math::atan2(k.dot(pp.cross(qp)), pp.dot(qp));
-}
-
-/// Where two circles meet (circle_points).
-template <class S>
-struct CirclePoints {
-  std::array<V3<S>, 2> x;
-  S reach;  ///< gamma^2 / |p|^2: >= 0 when the circles meet
-};
-
-/// The two meeting points x of the circles {rot(k1, .) p1} and {rot(k2, .) p2}, |p1| = |p2|,
-/// (subproblem 2 through the common sphere; c = k1.k2 and n = k1 x k2 are the arm's
-/// constants). When the circles miss, reach < 0 and both x are the nearest point.
-template <class S>
-CirclePoints<S> circle_points(const V3<S>& p1, const V3<S>& p2, const V3<S>& k1, const V3<S>& k2,
-                              S c, const V3<S>& n) noexcept {
-  const S a1 = k1.dot(p1);
-  const S a2 = k2.dot(p2);
-  const S one_minus_c2 = S(1) - c * c;
-  const S alpha = (a1 - c * a2) / one_minus_c2;
-  const S beta = (a2 - c * a1) / one_minus_c2;
-  const S r2 = (p1.squaredNorm() + p2.squaredNorm()) / S(2);
-  const S in_plane = alpha * alpha + beta * beta + S(2) * alpha * beta * c;
-  const S gamma2 = (r2 - in_plane) / one_minus_c2;
-  const V3<S> base = k1 * alpha + k2 * beta;
-  const S gamma = math::safe_sqrt(gamma2);
-  CirclePoints<S> out{{base + n * gamma, base - n * gamma}, S(0)};
-  out.reach = r2 > S(0) ? gamma2 / r2 : S(0);
-  return out;
 }
 
 /// One candidate answer for a fixed q1: joints wrapped into (or as near as possible to) the
@@ -210,12 +147,9 @@ ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1)
   ElbowStage<S> e;
   e.r1 = math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[0], q1);
   e.wrist_q1 = e.r1.transpose() * V3<S>(wrist_target - g.p[0]) + g.p[0];
-  const S d2 = (e.wrist_q1 - g.shoulder).squaredNorm();
-  const S ratio = (g.elbow_k4 - d2 / S(2)) / g.elbow_rho;
-  e.reach = S(1) - math::abs(ratio);
-  const S delta = math::safe_acos(ratio);
-  e.q4[0] = math::wrap_angle(g.elbow_phi + delta);
-  e.q4[1] = math::wrap_angle(g.elbow_phi - delta);
+  const ReachAngles<S> q4 = sp3_form_angles(g.elbow, (e.wrist_q1 - g.shoulder).squaredNorm());
+  e.q4 = q4.theta;
+  e.reach = q4.reach;
   return e;
 }
 
@@ -234,12 +168,12 @@ ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S 
   const V3<S> x4 = g.p[3] + math::rotate_vector(g.h[3], q4, V3<S>(g.wrist - g.p[3]));
   const V3<S> p1 = e.wrist_q1 - g.shoulder;  // rot(h2, -q2) p1 = rot(h3, q3) p2
   const V3<S> p2 = x4 - g.shoulder;
-  const CirclePoints<S> c = circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
+  const ReachPoints<S> c = sp2_circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
   ShoulderStage<S> s{};
   s.reach = c.reach;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
-    s.q2[i] = -circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
-    s.q3[i] = circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
+    s.q2[i] = -sp1_circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
+    s.q3[i] = sp1_circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
   }
   return s;
 }
@@ -256,15 +190,16 @@ template <class S>
 WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
                           std::size_t only = 2) noexcept {
   const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
-  const CirclePoints<S> c = circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
+  const ReachPoints<S> c = sp2_circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
   WristStage<S> w{};
   const V3<S> target7 = r567 * g.v7;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
-    w.q5[i] = -circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
-    w.q6[i] = circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
+    w.q5[i] = -sp1_circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
+    w.q6[i] = sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
     const M3<S> r56 = math::rotate_columns(
         math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
-    w.q7[i] = circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
+    w.q7[i] =
+        sp1_circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
   }
   return w;
 }
@@ -467,8 +402,9 @@ template <class S>
   const S a = u.squaredNorm() + v.squaredNorm() - S(2) * hu * hv;
   const S b = u.dot(V3<S>(v - h * hv));
   const S c = u.dot(h.cross(v));
-  const S r = math::sqrt(b * b + c * c);
-  const S theta0 = math::atan2(c, b);
+  const HarmonicForm<S> f = harmonic_form(b, c);  // R cos(q1 - theta0)
+  const S r = f.rho;
+  const S theta0 = f.phi;
   // Extremes of cos(q1 - theta0) over [lo, hi]: the ends, and theta0 (+pi) when inside.
   const S lo = g.lo[0];
   const S hi = g.hi[0];
@@ -499,8 +435,8 @@ template <class S>
   }
   const S d2_min = a - S(2) * r * cos_max;
   const S d2_max = a - S(2) * r * cos_min;
-  const S band_hi = S(2) * (g.elbow_k4 + g.elbow_rho);
-  const S band_lo = S(2) * (g.elbow_k4 - g.elbow_rho);
+  const S band_hi = S(2) * (g.elbow.k0 + g.elbow.form.rho);
+  const S band_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho);
   if (d2_min > band_hi) {
     return {false, at_max};  // too far for every q1: the q1 that comes nearest
   }

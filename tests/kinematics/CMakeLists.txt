@@ -7,7 +7,8 @@ set(_kinematics_tests
   dls_refine_test.cpp
   tiago_ik_test.cpp
   tiago_ik_slices_test.cpp
-  ik_input_test.cpp)
+  ik_input_test.cpp
+  subproblem_forms_test.cpp)
 set(_present)
 foreach(src ${_kinematics_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
