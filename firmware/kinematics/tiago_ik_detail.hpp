@@ -215,6 +215,16 @@ void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
   c.reach = reach;
 }
 
+/// Largest joint step between a and b [rad], the measure of a jump.
+template <class S>
+S max_step(const Joints<S>& a, const Joints<S>& b) noexcept {
+  S m = S(0);
+  for (std::size_t i = 0; i < 7; ++i) {
+    m = math::max(m, math::abs(a[i] - b[i]));
+  }
+  return m;
+}
+
 /// Squared joint-space distance [rad^2], the measure "nearest to q_prev" uses.
 template <class S>
 S distance2(const Joints<S>& a, const Joints<S>& b) noexcept {

@@ -1,8 +1,8 @@
 #pragma once
-// The state of one TIAGo IK solve between its steps (TiagoArmIk::start / resume / conclude):
-// everything a search stage carries from one step to the next, owned by the caller so that
-// a solve can be cut into slices that continue on a later call (a later tick), and so that
-// the stages' candidates are not on the stack.
+// The state of one TIAGo IK solve between its steps (TiagoArmIk::start / resume / conclude,
+// and the steps of tiago_ik_search.hpp): everything a search stage carries from one step to
+// the next, owned by the caller so that a solve can be cut into slices that continue on a
+// later call (a later tick), and so that the stages' candidates are not on the stack.
 
 #include <array>
 #include <cstddef>
@@ -15,6 +15,13 @@ namespace teleop::kinematics {
 
 template <class S>
 class TiagoArmIk;
+
+namespace tiago_ik_detail {
+template <class S>
+class Search;
+template <class S>
+struct Refine;
+}  // namespace tiago_ik_detail
 
 /// One solve in progress (TiagoArmIk::start, then resume until it returns true, or conclude).
 /// Everything a search stage carries from one step to the next lives here, so that the work
@@ -32,6 +39,8 @@ class TiagoIkJob {
 
  private:
   friend class TiagoArmIk<S>;
+  friend class tiago_ik_detail::Search<S>;
+  friend struct tiago_ik_detail::Refine<S>;
   using Candidate = tiago_ik_detail::Candidate<S>;
   using Joints = std::array<S, 7>;
   using Row = std::array<S, tiago_ik_detail::kBranches>;

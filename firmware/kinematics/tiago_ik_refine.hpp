@@ -1,0 +1,159 @@
+#pragma once
+// Stage 4 of the TIAGo q1 search (tiago_ik_search.hpp): when no grid sample is feasible,
+// any feasible q1 window is narrower than the grid step. Each branch's local maxima of the
+// score along the grid, best first, are refined by golden-section search on their two grid
+// intervals. The grid is walked again in natural order with a three-sample window, so that
+// no table of every sample's scores is kept; a budget cut leaves the maxima found so far.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <initializer_list>
+
+#include "firmware/kinematics/tiago_ik_detail.hpp"
+#include "firmware/kinematics/tiago_ik_job.hpp"
+
+namespace teleop::kinematics::tiago_ik_detail {
+
+template <class S>
+class Search;
+
+/// Stage 4's steps over a job of `s` (its ranking walk, then its golden sections).
+template <class S>
+struct Refine {
+  using Job = TiagoIkJob<S>;
+  using Stage = typename Job::Stage;
+
+  /// Starts stage 4 after a scan that found nothing feasible.
+  static void begin(const Search<S>& s, Job& j) noexcept {
+    j.ranked_ = typename Job::Ranked{};
+    j.window_ = {};
+    j.sample_.all = {};
+    j.k_ = 0;
+    j.stage_ = Stage::kRank;
+    next_rank_sample(s, j);
+  }
+
+  /// One ranking step: the current sample's next step; once it is complete, the sample
+  /// before it offers its maxima.
+  static void rank_step(const Search<S>& s, Job& j) noexcept {
+    if (!s.sample_step(j)) {
+      return;
+    }
+    j.spent_ += 1 + j.sample_.complete;
+    offer_maxima(s, j);
+    next_rank_sample(s, j);
+  }
+
+  /// Golden-section maximisation of one branch's score over a ranked sample's
+  /// neighbourhood; stops at the first feasible point. One step: the bracket (two
+  /// evaluations), then one evaluation per section.
+  static void golden_step(const Search<S>& s, Job& j) noexcept {
+    typename Job::Golden& g = j.golden_;
+    const S ratio = s.golden_ratio_;
+    if (g.step < 0) {
+      const S around = s.grid_q1(j.ranked_.sample[j.refine_]);
+      g.branch = j.ranked_.branch[j.refine_];
+      g.a = math::max(s.geo_.lo[0], around - s.step_);
+      g.b = math::min(s.geo_.hi[0], around + s.step_);
+      g.x1 = g.b - ratio * (g.b - g.a);
+      g.x2 = g.a + ratio * (g.b - g.a);
+      g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
+      g.c2 = solve_branch(s.geo_, j.target_, g.x2, g.branch, j.seed_);
+      g.best = g.c1.score() > g.c2.score() ? g.c1 : g.c2;
+      j.spent_ += 2;
+      g.step = 0;
+    } else {
+      if (g.c1.score() > g.c2.score()) {
+        g.b = g.x2;
+        g.x2 = g.x1;
+        g.c2 = g.c1;
+        g.x1 = g.b - ratio * (g.b - g.a);
+        g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
+      } else {
+        g.a = g.x1;
+        g.x1 = g.x2;
+        g.c1 = g.c2;
+        g.x2 = g.a + ratio * (g.b - g.a);
+        g.c2 = solve_branch(s.geo_, j.target_, g.x2, g.branch, j.seed_);
+      }
+      ++g.step;
+      ++j.spent_;
+    }
+    // The loop test of the next section (or the end of this pair).
+    if (g.step < s.config_.golden_steps && j.spent_ < s.config_.max_evaluations) {
+      for (const Candidate<S>* c : {&g.c1, &g.c2}) {
+        if (c->score() > g.best.score()) {
+          g.best = *c;
+        }
+      }
+      if (!g.best.feasible()) {
+        return;  // the next section
+      }
+    }
+    if (g.best.feasible()) {
+      return s.finish(j, g.best.q);
+    }
+    if (g.best.score() > j.best_any_.score()) {
+      j.best_any_ = g.best;
+    }
+    g.step = -1;
+    ++j.refine_;
+    if (!(j.refine_ < j.refine_count_ && j.spent_ < s.config_.max_evaluations)) {
+      s.begin_nearest(j, j.best_any_);
+    }
+  }
+
+ private:
+  /// The ranking walk: sample k is evaluated (unless k = n + 1), then sample k - 1, whose
+  /// neighbours are now known, offers its local maxima. Steps as in the scan.
+  static void next_rank_sample(const Search<S>& s, Job& j) noexcept {
+    const int n = s.config_.scan_intervals;
+    while (j.k_ <= n + 1) {
+      if (j.k_ <= n) {
+        if (j.spent_ >= s.config_.max_evaluations) {
+          break;
+        }
+        s.begin_sample(j, s.grid_q1(j.k_));
+        return;
+      }
+      offer_maxima(s, j);  // k = n + 1: the last sample, no evaluation
+    }
+    begin_golden(s, j);
+  }
+
+  /// Sample k - 1 offers the branches whose score is a local maximum along the grid; the
+  /// window moves on by one sample.
+  static void offer_maxima(const Search<S>& s, Job& j) noexcept {
+    const int n = s.config_.scan_intervals;
+    const int m = j.k_ - 1;  // the sample whose neighbours are now known
+    const auto& all = j.sample_.all;
+    for (std::uint8_t b = 0; m >= 0 && b < kBranches; ++b) {
+      const S sc = j.window_[1][b];
+      const bool left_ok = m == 0 || !(j.window_[0][b] > sc);
+      const bool right_ok = m == n || !(all[b].score() > sc);
+      if (left_ok && right_ok) {
+        j.ranked_.offer(sc, static_cast<std::uint8_t>(m), b);
+      }
+    }
+    j.window_[0] = j.window_[1];
+    for (std::uint8_t b = 0; b < kBranches; ++b) {
+      j.window_[1][b] = all[b].score();
+    }
+    ++j.k_;
+  }
+
+  /// After the walk: the best golden_candidates maxima are refined in turn (none: stage 5).
+  static void begin_golden(const Search<S>& s, Job& j) noexcept {
+    const auto limit = static_cast<std::size_t>(s.config_.golden_candidates);
+    j.refine_count_ = j.ranked_.count < limit ? j.ranked_.count : limit;
+    j.refine_ = 0;
+    j.golden_.step = -1;
+    j.stage_ = Stage::kGolden;
+    if (!(j.refine_ < j.refine_count_ && j.spent_ < s.config_.max_evaluations)) {
+      s.begin_nearest(j, j.best_any_);
+    }
+  }
+};
+
+}  // namespace teleop::kinematics::tiago_ik_detail
