@@ -39,7 +39,7 @@ bool valid_target(const math::Pose<S>& target) noexcept {
       }
     }
   }
-  const S tol = math::from_double<S>(rotation_tolerance<S>());
+  constexpr S tol = math::from_double<S>(rotation_tolerance<S>());  // folded: no run-time double
   const math::Mat3<S> g = target.rotation.transpose() * target.rotation;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
