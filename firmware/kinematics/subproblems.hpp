@@ -108,8 +108,9 @@ struct HarmonicForm {
   S phi;
 };
 
+// Always inlined: a wrapper of sqrt and atan2, whose own call would be pure overhead.
 template <class S>
-HarmonicForm<S> harmonic_form(S a, S b) noexcept {
+[[gnu::always_inline]] inline HarmonicForm<S> harmonic_form(S a, S b) noexcept {
   return {math::sqrt(a * a + b * b), math::atan2(b, a)};
 }
 
@@ -186,10 +187,7 @@ AngleSolutions<S> sp3_circle_sphere(const math::Vec3<S>& p, const math::Vec3<S>&
 template <class S>
 ReachAngles<S> sp3_form_angles(const CircleSphereForm<S>& f, S d2) noexcept {
   const S ratio = (f.k0 - d2 / S(2)) / f.form.rho;
-  ReachAngles<S> out;
-  out.reach = S(1) - math::abs(ratio);
-  out.theta = harmonic_pair(f.form.phi, ratio);
-  return out;
+  return {harmonic_pair(f.form.phi, ratio), S(1) - math::abs(ratio)};
 }
 
 /// Subproblem 4 (circle-plane): theta with h . rot(k, theta) p = d.
@@ -215,9 +213,14 @@ struct TwoCircleMeeting {
   S one_minus_c2;
 };
 
+// Always inlined: it is the inner loop of the TIAGo search (two per branch evaluation),
+// where a call and a struct returned through memory are a visible share of the work.
 template <class S>
-TwoCircleMeeting<S> sp2_meeting(const math::Vec3<S>& p1, const math::Vec3<S>& p2,
-                                const math::Vec3<S>& k1, const math::Vec3<S>& k2, S c) noexcept {
+[[gnu::always_inline]] inline TwoCircleMeeting<S> sp2_meeting(const math::Vec3<S>& p1,
+                                                              const math::Vec3<S>& p2,
+                                                              const math::Vec3<S>& k1,
+                                                              const math::Vec3<S>& k2,
+                                                              S c) noexcept {
   const S a1 = k1.dot(p1);
   const S a2 = k2.dot(p2);
   const S one_minus_c2 = S(1) - c * c;
