@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "firmware/kinematics/chain.hpp"
+#include "firmware/kinematics/subproblems.hpp"
 
 namespace teleop::kinematics::tiago_ik_detail {
 
@@ -34,15 +35,12 @@ struct Geometry {
   V3<S> tool_from_wrist;     ///< wrist centre to grasping point, in the tool frame [m]
   M3<S> tool_rotation0;      ///< tool rotation at q = 0
   V3<S> v7;                  ///< a unit vector normal to h7, to read q7
-  // Elbow (circle-sphere) constants: |rot(h4, q4) pe - qe| = d, with pe = w - p4,
-  // qe = s - p4, reduces to rho cos(q4 - phi) = k4 - d^2 / 2.
-  S elbow_rho;
-  S elbow_phi;
-  S elbow_k4;  ///< (|pe|^2 + |qe|^2) / 2 - (h4.pe)(h4.qe) [m^2]
+  /// The elbow's circle-sphere equation |rot(h4, q4) pe - qe| = d, with pe = w - p4 and
+  /// qe = s - p4, as rho cos(q4 - phi) = k0 - d^2 / 2 [m^2].
+  CircleSphereForm<S> elbow;
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
-  S a67;                        ///< h6.h7: the wrist's second circle is fixed
   std::array<S, 7> lo{}, hi{};  ///< soft limits [rad]
   S degenerate;                 ///< |k x p| / |p| below this: the angle is free
 };
@@ -83,76 +81,14 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   }
   g.v7 = v / math::norm(v);
 
-  const V3<S> pe = g.wrist - g.p[3];
-  const V3<S> qe = g.shoulder - g.p[3];
-  const V3<S>& k = g.h[3];
-  const V3<S> pp = pe - k * k.dot(pe);
-  const S a = qe.dot(pp);
-  const S b = qe.dot(k.cross(pp));
-  g.elbow_rho = math::sqrt(a * a + b * b);
-  g.elbow_phi = math::atan2(b, a);
-  g.elbow_k4 = (pe.squaredNorm() + qe.squaredNorm()) / S(2) - k.dot(qe) * k.dot(pe);
+  g.elbow = sp3_form(V3<S>(g.wrist - g.p[3]), V3<S>(g.shoulder - g.p[3]), g.h[3]);
 
   g.c23 = g.h[1].dot(g.h[2]);
   g.n23 = g.h[1].cross(g.h[2]);
   g.c56 = g.h[4].dot(g.h[5]);
   g.n56 = g.h[4].cross(g.h[5]);
-  g.a67 = g.h[5].dot(g.h[6]);
   g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
   return g;
-}
-
-/// Angle theta with rot(k, theta) p parallel to q in the plane normal to k (subproblem 1,
-/// for vectors already known to lie on one circle). When p lies on the axis every angle
-/// works: `fallback` is returned, which keeps the answer continuous through the singularity.
-template <class S>
-S circle_angle(const V3<S>& p, const V3<S>& q, const V3<S>& k, S fallback, S degenerate) noexcept {
-  int sign = 1;
-  const int a = math::ScalarTraits<S>::kIsFixedPoint ? math::coordinate_axis(k, sign) : -1;
-  if (a >= 0) {
-    // k = +-e_a (fixed point; see math::rotate_columns): the projections drop component a
-    // and k . (pp x qp) is one component of the cross product. The same bits as below.
-    const int u = (a + 1) % 3;
-    const int v = (a + 2) % 3;
-    if (math::square(p(u)) + math::square(p(v)) <= degenerate * degenerate * p.squaredNorm()) {
-      return fallback;
-    }
-    const S cross = p(u) * q(v) - p(v) * q(u);
-    return math::atan2(sign > 0 ? cross : -cross, p(u) * q(u) + p(v) * q(v));
-  }
-  const V3<S> pp = p - k * k.dot(p);
-  const V3<S> qp = q - k * k.dot(q);
-  if (pp.squaredNorm() <= degenerate * degenerate * p.squaredNorm()) {
-    return fallback;
-  }
-  return math::atan2(k.dot(pp.cross(qp)), pp.dot(qp));
-}
-
-/// The two meeting points x of the circles {rot(k1, .) p1} and {rot(k2, .) p2}, |p1| = |p2|,
-/// (subproblem 2 through the common sphere). `reach` >= 0 when they meet (dimensionless:
-/// gamma^2 / |p|^2); below 0 the circles miss and both x are the nearest point.
-template <class S>
-struct CirclePoints {
-  std::array<V3<S>, 2> x;
-  S reach;
-};
-
-template <class S>
-CirclePoints<S> circle_points(const V3<S>& p1, const V3<S>& p2, const V3<S>& k1, const V3<S>& k2,
-                              S c, const V3<S>& n) noexcept {
-  const S a1 = k1.dot(p1);
-  const S a2 = k2.dot(p2);
-  const S one_minus_c2 = S(1) - c * c;
-  const S alpha = (a1 - c * a2) / one_minus_c2;
-  const S beta = (a2 - c * a1) / one_minus_c2;
-  const S r2 = (p1.squaredNorm() + p2.squaredNorm()) / S(2);
-  const S in_plane = alpha * alpha + beta * beta + S(2) * alpha * beta * c;
-  const S gamma2 = (r2 - in_plane) / one_minus_c2;
-  const V3<S> base = k1 * alpha + k2 * beta;
-  const S gamma = math::safe_sqrt(gamma2);
-  CirclePoints<S> out{{base + n * gamma, base - n * gamma}, S(0)};
-  out.reach = r2 > S(0) ? gamma2 / r2 : S(0);
-  return out;
 }
 
 /// One candidate answer for a fixed q1: joints wrapped into (or as near as possible to) the
@@ -204,64 +140,66 @@ struct ElbowStage {
   S reach;  ///< 1 - |cos(q4 - phi)| demanded; < 0: the wrist centre is out of the elbow's reach
 };
 
+/// The elbow for q1 (circle-sphere on the constants of make_geometry): one acos for both
+/// elbow angles, which the 4 branches of each share.
 template <class S>
 ElbowStage<S> elbow_stage(const Geometry<S>& g, const V3<S>& wrist_target, S q1) noexcept {
   ElbowStage<S> e;
   e.r1 = math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[0], q1);
   e.wrist_q1 = e.r1.transpose() * V3<S>(wrist_target - g.p[0]) + g.p[0];
-  const S d2 = (e.wrist_q1 - g.shoulder).squaredNorm();
-  const S ratio = (g.elbow_k4 - d2 / S(2)) / g.elbow_rho;
-  e.reach = S(1) - math::abs(ratio);
-  const S delta = math::safe_acos(ratio);
-  e.q4[0] = math::wrap_angle(g.elbow_phi + delta);
-  e.q4[1] = math::wrap_angle(g.elbow_phi - delta);
+  const ReachAngles<S> q4 = sp3_form_angles(g.elbow, (e.wrist_q1 - g.shoulder).squaredNorm());
+  e.q4 = q4.theta;
+  e.reach = q4.reach;
   return e;
 }
 
-/// The shoulder pair (q2, q3) for one elbow angle: two solutions (`only` < 2: just that
-/// one is computed, the other stays zero; the one-branch evaluations need no more).
+/// The shoulder's two (q2, q3) solutions for one elbow angle.
 template <class S>
 struct ShoulderStage {
   std::array<S, 2> q2, q3;
   S reach;
 };
 
+/// The shoulder pair (q2, q3) for the elbow angle q4: two solutions (`only` < 2: just that
+/// one is computed, the other stays zero; the one-branch evaluations need no more).
 template <class S>
 ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S q4,
                                 const Joints<S>& ref, std::size_t only = 2) noexcept {
   const V3<S> x4 = g.p[3] + math::rotate_vector(g.h[3], q4, V3<S>(g.wrist - g.p[3]));
   const V3<S> p1 = e.wrist_q1 - g.shoulder;  // rot(h2, -q2) p1 = rot(h3, q3) p2
   const V3<S> p2 = x4 - g.shoulder;
-  const CirclePoints<S> c = circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
+  const ReachPoints<S> c = sp2_circle_points(p1, p2, g.h[1], g.h[2], g.c23, g.n23);
   ShoulderStage<S> s{};
   s.reach = c.reach;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
-    s.q2[i] = -circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
-    s.q3[i] = circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
+    s.q2[i] = -sp1_circle_angle(p1, c.x[i], g.h[1], -ref[1], g.degenerate);
+    s.q3[i] = sp1_circle_angle(p2, c.x[i], g.h[2], ref[2], g.degenerate);
   }
   return s;
 }
 
-/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
-/// (`only` < 2: just that one).
+/// The wrist's two (q5, q6, q7) solutions.
 template <class S>
 struct WristStage {
   std::array<S, 2> q5, q6, q7;
 };
 
+/// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
+/// (`only` < 2: just that one).
 template <class S>
 WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
                           std::size_t only = 2) noexcept {
   const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
-  const CirclePoints<S> c = circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
+  const ReachPoints<S> c = sp2_circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
   WristStage<S> w{};
   const V3<S> target7 = r567 * g.v7;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
-    w.q5[i] = -circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
-    w.q6[i] = circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
+    w.q5[i] = -sp1_circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
+    w.q6[i] = sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
     const M3<S> r56 = math::rotate_columns(
         math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
-    w.q7[i] = circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
+    w.q7[i] =
+        sp1_circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
   }
   return w;
 }
@@ -277,6 +215,16 @@ void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
   c.reach = reach;
 }
 
+/// Largest joint step between a and b [rad], the measure of a jump.
+template <class S>
+S max_step(const Joints<S>& a, const Joints<S>& b) noexcept {
+  S m = S(0);
+  for (std::size_t i = 0; i < 7; ++i) {
+    m = math::max(m, math::abs(a[i] - b[i]));
+  }
+  return m;
+}
+
 /// Squared joint-space distance [rad^2], the measure "nearest to q_prev" uses.
 template <class S>
 S distance2(const Joints<S>& a, const Joints<S>& b) noexcept {
@@ -287,13 +235,14 @@ S distance2(const Joints<S>& a, const Joints<S>& b) noexcept {
   return d;
 }
 
-/// The target as the closed form needs it: wrist centre [m] and R1...R7 = R_t R_tool0^T.
+/// The target as the closed form needs it.
 template <class S>
 struct WristTarget {
-  V3<S> wrist;
-  M3<S> rotation;
+  V3<S> wrist;     ///< the wrist centre the target fixes [m]
+  M3<S> rotation;  ///< R1...R7 = R_t R_tool0^T
 };
 
+/// The target pose as wrist centre and joint rotation, once per solve.
 template <class S>
 WristTarget<S> wrist_target(const Geometry<S>& g, const math::Pose<S>& target) noexcept {
   return WristTarget<S>{target.translation - target.rotation * g.tool_from_wrist,
@@ -307,7 +256,10 @@ M3<S> upper_arm_rotation(const Geometry<S>& g, const M3<S>& r1, S q2, S q3, S q4
       math::rotate_columns(math::rotate_columns(r1, g.h[1], q2), g.h[2], q3), g.h[3], q4);
 }
 
-/// Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the wrist one.
+/// The complete candidate of elbow solution `ie` and shoulder solution `is`, with wrist
+/// solution `iw`, or (`iw_nearest` given) the wrist solution nearest `ref`, whose index it
+/// receives. Branch bits: bit 0 picks the elbow solution, bit 1 the shoulder one, bit 2 the
+/// wrist one.
 template <class S>
 Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                       std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
@@ -337,14 +289,8 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   return c;
 }
 
-/// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
-/// given q1's elbow stage: half of solve_all, the step a sliced search takes. `ref`
-/// resolves the free angles at singularities. A subtree whose first joints already fail
-/// (elbow or shoulder out of reach, q4 or q2/q3 outside the limits) is not finished: its
-/// candidates keep complete = false and a score that bounds the true one from above, which
-/// is all the scan and the ranking need. Returns the number of complete candidates.
-/// The elbow solution `ie` leaves the elbow's reach or q4's limits: its 4 branches are cut
-/// at once (solve_half then costs next to nothing).
+/// True when elbow solution `ie` is out of the elbow's reach or q4's limits: its 4 branches
+/// are then cut at once, so solve_half costs next to nothing and is not a search step.
 template <class S>
 bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noexcept {
   S m4 = S(0);
@@ -352,6 +298,12 @@ bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noe
   return e.reach < S(0) || m4 < S(0);
 }
 
+/// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
+/// given q1's elbow stage: half of a sample, the step a sliced search takes. `ref` resolves
+/// the free angles at singularities. A subtree whose first joints already fail (elbow or
+/// shoulder out of reach, q4 or q2/q3 outside the limits) is not finished: its candidates
+/// keep complete = false and a score that bounds the true one from above, which is all the
+/// scan and the ranking need. Returns the number of complete candidates.
 template <class S>
 int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                std::size_t ie, const Joints<S>& ref,
@@ -412,8 +364,8 @@ Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, s
 
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
 /// branch's work. Exact for small steps, where the nearest branch is the one `ref` is on.
-// Out of line (here and elbow_reach): their stages are then not in TiagoArmIk::solve's
-// frame, which every deeper stage stacks on (docs/targets.md, the tick's stack bound).
+/// Out of line so that its stages are not in the caller's frame, which every deeper stage
+/// stacks on (docs/targets.md, the tick's stack bound).
 template <class S>
 [[gnu::noinline]] Candidate<S> solve_nearest(const Geometry<S>& g, const WristTarget<S>& t, S q1,
                                              const Joints<S>& ref) noexcept {
@@ -438,16 +390,17 @@ template <class S>
   return assemble(g, t, q1, e, ie, sh, is, ref, &iw, iw);
 }
 
-/// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
-/// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
-/// missed for every q1 the target is out of reach whatever the other joints do; `best_q1`
-/// is then the q1 that misses it least.
+/// Whether some q1 in its range brings the wrist centre into the elbow's reach.
 template <class S>
 struct ElbowReach {
   bool reachable;
-  S best_q1;
+  S best_q1;  ///< unreachable: the q1 that misses least
 };
 
+/// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
+/// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
+/// missed for every q1 the target is out of reach whatever the other joints do. Out of line
+/// for the same reason as solve_nearest.
 template <class S>
 [[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
                                             const V3<S>& wrist_target) noexcept {
@@ -459,8 +412,9 @@ template <class S>
   const S a = u.squaredNorm() + v.squaredNorm() - S(2) * hu * hv;
   const S b = u.dot(V3<S>(v - h * hv));
   const S c = u.dot(h.cross(v));
-  const S r = math::sqrt(b * b + c * c);
-  const S theta0 = math::atan2(c, b);
+  const HarmonicForm<S> f = harmonic_form(b, c);  // R cos(q1 - theta0)
+  const S r = f.rho;
+  const S theta0 = f.phi;
   // Extremes of cos(q1 - theta0) over [lo, hi]: the ends, and theta0 (+pi) when inside.
   const S lo = g.lo[0];
   const S hi = g.hi[0];
@@ -491,8 +445,8 @@ template <class S>
   }
   const S d2_min = a - S(2) * r * cos_max;
   const S d2_max = a - S(2) * r * cos_min;
-  const S band_hi = S(2) * (g.elbow_k4 + g.elbow_rho);
-  const S band_lo = S(2) * (g.elbow_k4 - g.elbow_rho);
+  const S band_hi = S(2) * (g.elbow.k0 + g.elbow.form.rho);
+  const S band_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho);
   if (d2_min > band_hi) {
     return {false, at_max};  // too far for every q1: the q1 that comes nearest
   }
