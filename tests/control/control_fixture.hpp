@@ -5,20 +5,15 @@
 
 #include <array>
 #include <cstdint>
-#include <cstdlib>
 
 #include "firmware/control/core.hpp"
 #include "firmware/profiles/profiles.hpp"
+#include "tests/support/test_scale.hpp"
 
 namespace teleop::control::testing {
 
 /// Multiplies a loop count by TELEOP_TEST_SCALE (the ASan preset sets 0.1), at least 1.
-inline long scaled(long n) {
-  const char* s = std::getenv("TELEOP_TEST_SCALE");
-  const double f = s != nullptr ? std::atof(s) : 1.0;
-  const long v = static_cast<long>(static_cast<double>(n) * f);
-  return v < 1 ? 1 : v;
-}
+using test_support::scaled;
 
 /// The robot at rest: both arms at home, head level, torso at `lift_m`, nothing in sight.
 template <class S, class Profile>

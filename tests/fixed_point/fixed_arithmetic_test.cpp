@@ -69,7 +69,7 @@ TEST(FixedConversion, FromDoubleSaturates_AndNaNGivesZero) {
 
 TEST(FixedConversion, OutIsExactToDouble_TruncatesToInt) {
   std::mt19937 rng(11);
-  for (int i = 0; i < scaled_count(100000); ++i) {
+  for (int i = 0; i < scaled(100000); ++i) {
     const auto r = static_cast<std::int32_t>(rng());
     const Q x = Q::from_raw(r);
     EXPECT_EQ(static_cast<double>(x), static_cast<double>(r) / 65536.0);
@@ -83,7 +83,7 @@ TEST(FixedConversion, OutIsExactToDouble_TruncatesToInt) {
 
 TEST(FixedArithmetic, AddSubAreExact_AndSaturate) {
   std::mt19937 rng(12);
-  for (int i = 0; i < scaled_count(200000); ++i) {
+  for (int i = 0; i < scaled(200000); ++i) {
     const auto a = static_cast<std::int32_t>(rng());
     const auto b = static_cast<std::int32_t>(rng());
     const std::int64_t s = std::int64_t{a} + b;
@@ -106,7 +106,7 @@ TEST(FixedArithmetic, NegationSaturates_AtTheRawMinimum) {
 
 TEST(FixedArithmetic, MultiplyIsRoundedExactly_OverTheWholeRange) {
   std::mt19937 rng(13);
-  for (int i = 0; i < scaled_count(300000); ++i) {
+  for (int i = 0; i < scaled(300000); ++i) {
     const auto a = static_cast<std::int32_t>(rng());
     const auto b = static_cast<std::int32_t>(rng()) >> (rng() % 24);
     const std::int32_t expected = oracle_round_div(static_cast<I128>(a) * b, 65536);
@@ -117,7 +117,7 @@ TEST(FixedArithmetic, MultiplyIsRoundedExactly_OverTheWholeRange) {
 TEST(FixedArithmetic, MultiplyMatchesDouble_WithinHalfLsb) {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> u(-181.0, 181.0);  // products stay in range
-  for (int i = 0; i < scaled_count(200000); ++i) {
+  for (int i = 0; i < scaled(200000); ++i) {
     const Q a(u(rng));
     const Q b(u(rng));
     // a and b are exact doubles and their product has < 53 significant bits.
@@ -132,7 +132,7 @@ TEST(FixedArithmetic, MultiplyRoundsTiesAwayFromZero_Symmetrically) {
   EXPECT_EQ((Q::from_raw(3) * Q(0.5)).raw(), 2);
   EXPECT_EQ((Q::from_raw(-3) * Q(0.5)).raw(), -2);
   std::mt19937 rng(15);
-  for (int i = 0; i < scaled_count(100000); ++i) {
+  for (int i = 0; i < scaled(100000); ++i) {
     const Q a = Q::from_raw(static_cast<std::int32_t>(rng()) / 2);
     const Q b = Q::from_raw(static_cast<std::int32_t>(rng()) >> 16);
     EXPECT_EQ(((-a) * b).raw(), (-(a * b)).raw());
@@ -147,7 +147,7 @@ TEST(FixedArithmetic, MultiplySaturates) {
 
 TEST(FixedArithmetic, DivideIsRoundedExactly_OverTheWholeRange) {
   std::mt19937 rng(16);
-  for (int i = 0; i < scaled_count(300000); ++i) {
+  for (int i = 0; i < scaled(300000); ++i) {
     const auto a = static_cast<std::int32_t>(rng()) >> (rng() % 31);
     auto b = static_cast<std::int32_t>(rng()) >> (rng() % 31);
     if (b == 0) b = 1;
@@ -160,7 +160,7 @@ TEST(FixedArithmetic, DivideMatchesDouble_WithinHalfLsb) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> num(-1000.0, 1000.0);
   std::uniform_real_distribution<double> den(0.05, 100.0);
-  for (int i = 0; i < scaled_count(200000); ++i) {
+  for (int i = 0; i < scaled(200000); ++i) {
     const Q a(num(rng));
     const Q b(den(rng) * (rng() % 2 == 0 ? 1.0 : -1.0));
     EXPECT_LE(lsb_error(a / b, static_cast<double>(a) / static_cast<double>(b)), 0.5 + 1e-9);

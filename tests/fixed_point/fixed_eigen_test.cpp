@@ -50,7 +50,7 @@ TEST(FixedEigen, IdentityZeroAndBlock) {
 
 TEST(FixedEigen, ProductsTransposeDotCross_MatchDouble) {
   std::mt19937 rng(31);
-  for (int it = 0; it < scaled_count(5000); ++it) {
+  for (int it = 0; it < scaled(5000); ++it) {
     const Mat3<double> a = random_matrix<3, 3>(rng, 2.0);
     const Mat3<double> b = random_matrix<3, 3>(rng, 2.0);
     const Vec3<double> u = random_matrix<3, 1>(rng, 3.0);
@@ -71,7 +71,7 @@ TEST(FixedEigen, ProductsTransposeDotCross_MatchDouble) {
 TEST(FixedEigen, ProductsDoNotDependOnSummationOrder) {
   // In range, fixed-point sums are exact, so any evaluation order gives the same bits.
   std::mt19937 rng(32);
-  for (int it = 0; it < scaled_count(2000); ++it) {
+  for (int it = 0; it < scaled(2000); ++it) {
     const Mat<Q, 6, 7> j = to_q<6, 7>(random_matrix<6, 7>(rng, 1.0));
     const Mat<Q, 6, 6> a = j * j.transpose();
     for (int r = 0; r < 6; ++r) {
@@ -87,7 +87,7 @@ TEST(FixedEigen, ProductsDoNotDependOnSummationOrder) {
 TEST(FixedEigen, QuaternionRoundTrip_MatchesDouble) {
   std::mt19937 rng(33);
   std::normal_distribution<double> n(0.0, 1.0);
-  for (int it = 0; it < scaled_count(3000); ++it) {
+  for (int it = 0; it < scaled(3000); ++it) {
     Eigen::Quaterniond qd(n(rng), n(rng), n(rng), n(rng));
     qd.normalize();
     const Eigen::Quaternion<Q> q(Q(qd.w()), Q(qd.x()), Q(qd.y()), Q(qd.z()));
@@ -103,7 +103,7 @@ TEST(FixedEigen, QuaternionRoundTrip_MatchesDouble) {
 
 TEST(FixedEigen, CholeskySolve_MatchesDouble) {
   std::mt19937 rng(34);
-  for (int it = 0; it < scaled_count(2000); ++it) {
+  for (int it = 0; it < scaled(2000); ++it) {
     const Mat<double, 6, 7> jd = random_matrix<6, 7>(rng, 1.0);
     Mat<double, 6, 6> ad = jd * jd.transpose();
     ad += 0.01 * Mat<double, 6, 6>::Identity();  // the DLS damping, lambda = 0.1

@@ -42,7 +42,7 @@ double angle_lsb(Q got, double want) {
 TEST(FixedGeneric, ElementaryAndAxisAngleRotations_MatchDouble) {
   std::mt19937 rng(41);
   std::uniform_real_distribution<double> a(-3.14, 3.14);
-  for (int i = 0; i < scaled_count(5000); ++i) {
+  for (int i = 0; i < scaled(5000); ++i) {
     const double r = a(rng), p = a(rng), y = a(rng);
     const double rq = static_cast<double>(Q(r)), pq = static_cast<double>(Q(p)),
                  yq = static_cast<double>(Q(y));
@@ -60,7 +60,7 @@ TEST(FixedGeneric, QuaternionMatrixRoundTripAndAngles_MatchDouble) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> a(-3.1, 3.1);
   double worst_q = 0.0, worst_angle = 0.0, worst_log = 0.0;
-  for (int i = 0; i < scaled_count(5000); ++i) {
+  for (int i = 0; i < scaled(5000); ++i) {
     const Vec3<double> k = random_unit(rng);
     const double th = a(rng);
     const Mat3<double> rd = axis_angle_to_matrix(k, th);
@@ -97,7 +97,7 @@ TEST(FixedGeneric, SlerpAndLowPass_MatchDouble) {
   std::normal_distribution<double> n(0.0, 1.0);
   std::uniform_real_distribution<double> t01(0.0, 1.0);
   double worst = 0.0;
-  for (int i = 0; i < scaled_count(5000); ++i) {
+  for (int i = 0; i < scaled(5000); ++i) {
     std::array<double, 4> a{n(rng), n(rng), n(rng), n(rng)}, b{n(rng), n(rng), n(rng), n(rng)};
     a = normalized(a);
     b = normalized(b);
@@ -128,7 +128,7 @@ TEST(FixedGeneric, Subproblems_MatchDouble_OnWellConditionedData) {
   std::uniform_real_distribution<double> a(-3.0, 3.0);
   const Q tol(1e-3);
   double w1 = 0.0, w2 = 0.0, w3 = 0.0;
-  for (int i = 0; i < scaled_count(3000); ++i) {
+  for (int i = 0; i < scaled(3000); ++i) {
     const Vec3<double> k = random_unit(rng);
     const Vec3<double> p = random_unit(rng) * 0.5;
     const double th = a(rng);
@@ -186,7 +186,7 @@ TEST(FixedGeneric, TiagoChainFk_MatchesDouble_OverTheJointSpace) {
   const ChainKinematics<Q, 7> fq(spec);
   std::mt19937 rng(45);
   double worst_p = 0.0, worst_r = 0.0;
-  for (int i = 0; i < scaled_count(5000); ++i) {
+  for (int i = 0; i < scaled(5000); ++i) {
     std::array<double, 7> qd{};
     std::array<Q, 7> qq{};
     for (std::size_t j = 0; j < 7; ++j) {
@@ -217,7 +217,7 @@ TEST(FixedGeneric, DlsRefine_ConvergesInQ16_ToFormatTolerance) {
   std::mt19937 rng(46);
   int solved = 0;
   int solved_double = 0;
-  const int n = scaled_count(100);
+  const int n = scaled(100);
   for (int i = 0; i < n; ++i) {
     std::array<Q, 7> goal{}, seed{};
     for (std::size_t j = 0; j < 7; ++j) {

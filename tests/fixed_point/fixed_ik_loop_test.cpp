@@ -35,7 +35,7 @@ TEST(FixedIk, TiagoIkInQ16_ReachesTheFormatsAccuracy_OverTheWorkspace) {
   std::vector<double> pos, ori;
   int solved_d = 0;
   int solved_q = 0;
-  const int n = scaled_count(1000);
+  const int n = scaled(1000);
   for (int i = 0; i < n; ++i) {
     std::array<double, 7> q{}, mid_d{};
     std::array<Q, 7> mid{};

@@ -106,7 +106,7 @@ TEST(FixedMath, Atan2WithinRounding_OverTheWholePlane) {
   // Dense angles on circles of radius 2^-10 .. 2^14.
   for (int k = -10; k <= 14; ++k) {
     const double radius = std::ldexp(1.0, k);
-    const int n = scaled_count(40000);
+    const int n = scaled(40000);
     for (int i = 0; i < n; ++i) {
       const double a = -3.14159265358979 + 6.28318530717958 * (i + 0.5) / n;
       probe(Q(radius * std::sin(a)).raw(), Q(radius * std::cos(a)).raw());
@@ -114,7 +114,7 @@ TEST(FixedMath, Atan2WithinRounding_OverTheWholePlane) {
   }
   // Random pairs over the whole range.
   std::mt19937 rng(21);
-  for (int i = 0; i < scaled_count(1000000); ++i) {
+  for (int i = 0; i < scaled(1000000); ++i) {
     probe(static_cast<std::int32_t>(rng()) >> (rng() % 31),
           static_cast<std::int32_t>(rng()) >> (rng() % 31));
   }

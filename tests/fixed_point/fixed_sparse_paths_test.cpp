@@ -87,7 +87,7 @@ TEST(FixedSparsePaths, RotateColumnsAndVector_SameBitsAsDense) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> angle(-7.0, 7.0);
   std::uniform_real_distribution<double> coord(-2.0, 2.0);
-  for (int it = 0; it < scaled_count(3000); ++it) {
+  for (int it = 0; it < scaled(3000); ++it) {
     const Mat3<Q> a = random_rotation(rng);
     const Vec3<Q> p(Q(coord(rng)), Q(coord(rng)), Q(coord(rng)));
     const Q q(angle(rng));
@@ -121,7 +121,7 @@ TEST(FixedSparsePaths, TiagoFk_SameBitsAsDenseChain_PositionWithinTwoLsb) {
   std::int32_t worst = 0;
   for (const robots::ArmSpec& spec : robots::kTiagoSpec.arms) {
     const kinematics::ChainKinematics<Q, 7> chain(spec);
-    for (int it = 0; it < scaled_count(2000); ++it) {
+    for (int it = 0; it < scaled(2000); ++it) {
       std::array<Q, 7> q{};
       for (std::size_t j = 0; j < 7; ++j) {
         std::uniform_real_distribution<double> u(spec.joints[j].lower_rad,

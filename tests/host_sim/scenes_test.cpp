@@ -3,18 +3,15 @@
 // five minutes. Under the sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <ostream>
 
 #include "host_sim/simulation.hpp"
+#include "tests/support/test_scale.hpp"
 
 namespace teleop::host_sim {
 namespace {
 
-double test_scale() {
-  const char* s = std::getenv("TELEOP_TEST_SCALE");
-  return s == nullptr ? 1.0 : std::atof(s);
-}
+using test_support::test_scale;
 
 struct Case {
   std::string scene;

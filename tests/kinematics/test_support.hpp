@@ -4,27 +4,16 @@
 
 #include <array>
 #include <cstddef>
-#include <cstdlib>
 #include <random>
 
 #include "firmware/kinematics/chain.hpp"
 #include "firmware/math/rotation.hpp"
+#include "tests/support/test_scale.hpp"
 
 namespace teleop::kinematics::testing {
 
 /// Number of samples for a randomized loop of nominal size n, scaled by TELEOP_TEST_SCALE.
-inline int scaled(int n) {
-  const char* s = std::getenv("TELEOP_TEST_SCALE");
-  double f = 1.0;
-  if (s != nullptr) {
-    f = std::atof(s);
-    if (!(f > 0.0)) {
-      f = 1.0;
-    }
-  }
-  const int m = static_cast<int>(n * f);
-  return m < 1 ? 1 : m;
-}
+using test_support::scaled;
 
 /// Uniform joints inside the chain's soft limits, drawn in double and converted to S (the
 /// same draws for every scalar).

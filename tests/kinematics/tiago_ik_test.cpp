@@ -27,12 +27,7 @@ using robots::kTiagoSpec;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 /// Loop sizes scale with TELEOP_TEST_SCALE (the ASan preset sets 0.1).
-int scaled(int n) {
-  const char* s = std::getenv("TELEOP_TEST_SCALE");
-  const double f = s != nullptr ? std::atof(s) : 1.0;
-  const int m = static_cast<int>(n * (f > 0.0 ? f : 1.0));
-  return m < 1 ? 1 : m;
-}
+using testing::scaled;
 
 math::Pose<double> origin(double x, double y, double z, double r, double p, double yaw) {
   return math::pose_from_origin<double>({{x, y, z}, {r * kDeg, p * kDeg, yaw * kDeg}});

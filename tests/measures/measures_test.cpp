@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <initializer_list>
 #include <limits>
 #include <set>
 #include <string_view>
 
 #include "firmware/control/activity.hpp"
+#include "tests/support/test_scale.hpp"
 
 namespace teleop::measures {
 namespace {
@@ -212,9 +212,7 @@ TEST(Measures, Reset_ForgetsRecordsKeepsPeriodAndParams) {
 
 TEST(Measures, LongRun_FloatScalar_ExactTimes) {
   // A long float run: times come from integer tick counts, so they stay exact.
-  const char* env = std::getenv("TELEOP_TEST_SCALE");
-  const long scale = env != nullptr ? std::atol(env) : 1;
-  const std::uint32_t n = static_cast<std::uint32_t>(150000 * (scale > 0 ? scale : 1));
+  const std::uint32_t n = test_support::scaled(std::uint32_t{150000});
   MeasuresAccumulator<float> acc(0.002F);
   io::TickRecord<float> r;
   r.min_obstacle_m = 1.0F;

@@ -6,19 +6,17 @@
 
 #include <array>
 #include <cstdint>
-#include <cstdlib>
 #include <random>
 
 #include "firmware/protocol/operator_input_packet.hpp"
 #include "firmware/protocol/status_packet.hpp"
+#include "tests/support/test_scale.hpp"
 
 namespace teleop::protocol {
 namespace {
 
 std::uint32_t iterations() {
-  const char* env = std::getenv("TELEOP_TEST_SCALE");
-  const long scale = env != nullptr ? std::atol(env) : 1;
-  return static_cast<std::uint32_t>(100000 * (scale > 0 ? scale : 1));
+  return test_support::scaled(std::uint32_t{100000});
 }
 
 /// Raw mt19937 words only: the distributions of <random> differ between libraries.
