@@ -8,3 +8,7 @@ target_compile_options(teleop_warnings INTERFACE
 # Embedded rules for firmware/ and hal/: no exceptions, no RTTI.
 add_library(teleop_embedded_flags INTERFACE)
 target_compile_options(teleop_embedded_flags INTERFACE -fno-exceptions -fno-rtti)
+
+# No FMA fusion anywhere (firmware, tests, targets): GCC fuses a*b+c by default where the
+# ISA has FMA (aarch64, Cortex-M4F) but not on x86-64, and compared bits must not depend on it.
+add_compile_options(-ffp-contract=off)
