@@ -162,7 +162,8 @@ TEST(FixedArithmetic, DivideMatchesDouble_WithinHalfLsb) {
   std::uniform_real_distribution<double> den(0.05, 100.0);
   for (int i = 0; i < scaled(200000); ++i) {
     const Q a(num(rng));
-    const Q b(den(rng) * (rng() % 2 == 0 ? 1.0 : -1.0));
+    const double magnitude = den(rng);  // drawn before the sign on every target
+    const Q b(magnitude * (rng() % 2 == 0 ? 1.0 : -1.0));
     EXPECT_LE(lsb_error(a / b, static_cast<double>(a) / static_cast<double>(b)), 0.5 + 1e-9);
   }
 }

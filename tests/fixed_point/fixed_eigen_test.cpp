@@ -88,7 +88,8 @@ TEST(FixedEigen, QuaternionRoundTrip_MatchesDouble) {
   std::mt19937 rng(33);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int it = 0; it < scaled(3000); ++it) {
-    Eigen::Quaterniond qd(n(rng), n(rng), n(rng), n(rng));
+    const double w = n(rng), x = n(rng), y = n(rng), z = n(rng);  // in order on every target
+    Eigen::Quaterniond qd(w, x, y, z);
     qd.normalize();
     const Eigen::Quaternion<Q> q(Q(qd.w()), Q(qd.x()), Q(qd.y()), Q(qd.z()));
     const Mat3<Q> r = q.normalized().toRotationMatrix();

@@ -17,10 +17,15 @@
 namespace teleop::math::fixed_test {
 namespace {
 
+/// One draw per statement: the order in which a call's arguments are evaluated is
+/// unspecified (GCC goes right to left on x86-64, left to right on aarch64), and every
+/// target must see the same data.
 Vec3<double> random_unit(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  Vec3<double> v(n(rng), n(rng), n(rng));
-  return v.normalized();
+  const double x = n(rng);
+  const double y = n(rng);
+  const double z = n(rng);
+  return Vec3<double>(x, y, z).normalized();
 }
 
 Vec3<Q> to_q(const Vec3<double>& v) {
@@ -68,7 +73,8 @@ TEST(FixedGeneric, QuaternionMatrixRoundTripAndAngles_MatchDouble) {
     const auto qd = matrix_to_quat(rd);
     const auto q = matrix_to_quat(r);
     for (std::size_t c = 0; c < 4; ++c) worst_q = std::max(worst_q, lsb_error(q[c], qd[c]));
-    const Mat3<double> sd = axis_angle_to_matrix(random_unit(rng), a(rng));
+    const Vec3<double> ks = random_unit(rng);
+    const Mat3<double> sd = axis_angle_to_matrix(ks, a(rng));
     Mat3<Q> s;
     for (int m = 0; m < 3; ++m)
       for (int n = 0; n < 3; ++n) s(m, n) = Q(sd(m, n));
@@ -138,7 +144,10 @@ TEST(FixedGeneric, Subproblems_MatchDouble_OnWellConditionedData) {
     w1 = std::max(w1, angle_lsb(s1.theta[0], th));
     // sp3: the distance from rot(k, th) p to a point is d; th must be one of two answers.
     const Vec3<double> c = random_unit(rng) * 0.4;
-    const bool c_off_axis = (c - k * k.dot(c)).norm() > 0.2;  // else rho ~ 0: ill-conditioned
+    // sp3 solves A cos + B sin = C with rho = sqrt(A^2 + B^2) = |c_perp| |p_perp| (the parts
+    // off the axis). Q16.16 rounds A^2 + B^2 to the LSB, so rho >= 0.1 (A^2 + B^2 >= 655 LSB)
+    // keeps the ratio C / rho within ~50 LSB; a smaller rho is ill-conditioned in the format.
+    const bool rho_large = (c - k * k.dot(c)).norm() * (p - k * k.dot(p)).norm() >= 0.1;
     const double d = (q - c).norm();
     const auto s3d = kinematics::sp3_circle_sphere(p, c, k, d, 1e-9);
     const auto s3 = kinematics::sp3_circle_sphere(to_q(p), to_q(c), to_q(k), Q(d), tol);
@@ -148,7 +157,7 @@ TEST(FixedGeneric, Subproblems_MatchDouble_OnWellConditionedData) {
                    angle_lsb(s3.theta[0], s3d.theta[1]) + angle_lsb(s3.theta[1], s3d.theta[0]));
       // Skip near-tangent cases (acos of a ratio near 1, an unbounded derivative).
       const double gap = std::fabs(std::remainder(s3d.theta[0] - s3d.theta[1], 6.283185307));
-      if (gap > 0.2 && c_off_axis) w3 = std::max(w3, e / 2.0);
+      if (gap > 0.2 && rho_large) w3 = std::max(w3, e / 2.0);
     }
     // sp2: two circles meeting at x = rot(k1, t1) p1 = rot(k2, t2) p2.
     const Vec3<double> k1 = random_unit(rng), k2 = random_unit(rng);
@@ -176,7 +185,7 @@ TEST(FixedGeneric, Subproblems_MatchDouble_OnWellConditionedData) {
   EXPECT_LE(w1, 64.0);
   // gamma = sqrt of a difference, then sp1: conditioning, not the format (measured ~480).
   EXPECT_LE(w2, 1024.0);
-  EXPECT_LE(w3, 1024.0);  // acos(c / rho): 1/sin(delta) <= 10 times ~50 LSB on the ratio
+  EXPECT_LE(w3, 1024.0);  // acos(C / rho): 1/sin(delta) <= 10 times ~50 LSB on the ratio
 }
 
 TEST(FixedGeneric, TiagoChainFk_MatchesDouble_OverTheJointSpace) {

@@ -115,8 +115,10 @@ TEST(FixedMath, Atan2WithinRounding_OverTheWholePlane) {
   // Random pairs over the whole range.
   std::mt19937 rng(21);
   for (int i = 0; i < scaled(1000000); ++i) {
-    probe(static_cast<std::int32_t>(rng()) >> (rng() % 31),
-          static_cast<std::int32_t>(rng()) >> (rng() % 31));
+    // One operand per statement: argument evaluation order differs between targets.
+    const std::int32_t ry = static_cast<std::int32_t>(rng()) >> (rng() % 31);
+    const std::int32_t rx = static_cast<std::int32_t>(rng()) >> (rng() % 31);
+    probe(ry, rx);
   }
   RecordProperty("max_lsb", std::to_string(worst));
   EXPECT_LE(worst, kRoundingOnly);

@@ -40,7 +40,9 @@ bool same_bits(const Vec3<Q>& a, const Vec3<Q>& b) {
 /// not rely on orthonormality either).
 Mat3<Q> random_rotation(std::mt19937& rng) {
   std::uniform_real_distribution<double> a(-3.1, 3.1);
-  return rpy_to_matrix(Q(a(rng)), Q(a(rng)), Q(a(rng)));
+  // One draw per declarator: argument evaluation order differs between targets.
+  const double r = a(rng), p = a(rng), y = a(rng);
+  return rpy_to_matrix(Q(r), Q(p), Q(y));
 }
 
 /// The six signed coordinate axes.
@@ -89,7 +91,8 @@ TEST(FixedSparsePaths, RotateColumnsAndVector_SameBitsAsDense) {
   std::uniform_real_distribution<double> coord(-2.0, 2.0);
   for (int it = 0; it < scaled(3000); ++it) {
     const Mat3<Q> a = random_rotation(rng);
-    const Vec3<Q> p(Q(coord(rng)), Q(coord(rng)), Q(coord(rng)));
+    const double x = coord(rng), y = coord(rng), z = coord(rng);  // in order on every target
+    const Vec3<Q> p(Q{x}, Q{y}, Q{z});
     const Q q(angle(rng));
     for (const Vec3<Q>& k : coordinate_axes()) {
       const Mat3<Q> dense = a * axis_angle_to_matrix(k, q);
