@@ -1,6 +1,6 @@
 // fixed_math: every function's max error in LSB over its whole domain against double
 // (exhaustive near the origin, a dense deterministic stride over the rest of the range).
-// The targets in Q16.16 are sin/cos <= 4, atan2 <= 8, sqrt <= 1 LSB; the kernels are
+// The required accuracy in Q16.16 is sin/cos <= 4, atan2 <= 8, sqrt <= 1 LSB; the kernels are
 // designed for the final rounding only (0.5 LSB), so that is what is asserted (with 1% slack
 // for the kernels' ~1e-9 internal error).
 

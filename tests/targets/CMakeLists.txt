@@ -1,4 +1,4 @@
-# The target trace (issue 5): the same fixed-point run on host x86, aarch64 (qemu-aarch64)
+# The target trace: the same fixed-point run on host x86, aarch64 (qemu-aarch64)
 # and Cortex-M (qemu-system-arm), and the checks that the bare-metal link has no heap.
 # tools/check-targets builds all three and compares their hashes.
 

@@ -29,7 +29,7 @@ using S = teleop::math::Q16_16;
 namespace bm = teleop::hal::bare_metal;
 namespace targets = teleop::targets;
 
-/// The per-tick budget on the M3: 500 Hz at 72 MHz, with margin.
+/// The per-tick budget on the M3: 500 Hz at 72 MHz, with margin.
 constexpr std::uint64_t kBudgetInstructions = 100'000;
 
 /// Per-tick cost in SysTick counts, folded as the run goes (no per-tick storage): total,
