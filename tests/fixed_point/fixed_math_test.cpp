@@ -1,6 +1,6 @@
 // fixed_math: every function's max error in LSB over its whole domain against double
 // (exhaustive near the origin, a dense deterministic stride over the rest of the range).
-// The targets in Q16.16 are sin/cos <= 4, atan2 <= 8, sqrt <= 1 LSB; the kernels are
+// The required accuracy in Q16.16 is sin/cos <= 4, atan2 <= 8, sqrt <= 1 LSB; the kernels are
 // designed for the final rounding only (0.5 LSB), so that is what is asserted (with 1% slack
 // for the kernels' ~1e-9 internal error).
 
@@ -106,7 +106,7 @@ TEST(FixedMath, Atan2WithinRounding_OverTheWholePlane) {
   // Dense angles on circles of radius 2^-10 .. 2^14.
   for (int k = -10; k <= 14; ++k) {
     const double radius = std::ldexp(1.0, k);
-    const int n = scaled_count(40000);
+    const int n = scaled(40000);
     for (int i = 0; i < n; ++i) {
       const double a = -3.14159265358979 + 6.28318530717958 * (i + 0.5) / n;
       probe(Q(radius * std::sin(a)).raw(), Q(radius * std::cos(a)).raw());
@@ -114,9 +114,11 @@ TEST(FixedMath, Atan2WithinRounding_OverTheWholePlane) {
   }
   // Random pairs over the whole range.
   std::mt19937 rng(21);
-  for (int i = 0; i < scaled_count(1000000); ++i) {
-    probe(static_cast<std::int32_t>(rng()) >> (rng() % 31),
-          static_cast<std::int32_t>(rng()) >> (rng() % 31));
+  for (int i = 0; i < scaled(1000000); ++i) {
+    // One operand per statement: argument evaluation order differs between targets.
+    const std::int32_t ry = static_cast<std::int32_t>(rng()) >> (rng() % 31);
+    const std::int32_t rx = static_cast<std::int32_t>(rng()) >> (rng() % 31);
+    probe(ry, rx);
   }
   RecordProperty("max_lsb", std::to_string(worst));
   EXPECT_LE(worst, kRoundingOnly);
