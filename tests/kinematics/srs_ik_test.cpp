@@ -145,20 +145,19 @@ TEST(SrsIk, JointStepsStayProportional_AlongACircleWithTurningWrist) {
   EXPECT_LT(ratio, 20.0);
 }
 
-TEST(SrsIk, StaysContinuous_ThroughANearlyStraightWrist) {
-  // q6 passes 0.01 rad from the wrist singularity (axes 5 and 7 aligned), where q5 and q7
-  // trade places quickly but must not jump.
+TEST(SrsIk, StaysContinuous_ThroughTheStraightWrist) {
+  // q6 goes from 0.3 to -0.3 rad and, at the path's midpoint, exactly through the wrist
+  // singularity (axes 5 and 7 aligned), where q5 and q7 trade places but must not jump.
+  // Every target must take the same branch there, whatever its rounding (FMA or not).
   const SrsArmIk<double> ik(robots::kSrsSpec.arms[robots::kRight]);
-  std::array<double, 7> qa = {0.3, 0.8, -0.2, 1.2, 0.4, 0.3, 0.1};
+  std::array<double, 7> qa = {0.3, 0.8, -0.2, 1.2, 0.41, 0.3, 0.1};
   std::array<double, 7> qb = qa;
   qb[5] = -0.3;
-  qa[4] += 0.01;  // miss the exact singularity slightly
   const auto path = [&](double t) {
     std::array<double, 7> q{};
     for (std::size_t i = 0; i < 7; ++i) {
       q[i] = qa[i] + t * (qb[i] - qa[i]);
     }
-    q[5] += 0.0;
     return ik.chain().fk(q);
   };
   int unsolved = 0;
