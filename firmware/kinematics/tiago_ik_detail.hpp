@@ -3,9 +3,10 @@
 // product-of-exponentials form at q = 0: unit axes h_i through points p_i in the chain base
 // frame. Axes 2 and 3 meet at the shoulder point s, axes 5, 6, 7 at the wrist centre w, so
 // for a fixed q1 the wrist centre fixes q4 (circle-sphere), then q2, q3 (two circles), and
-// the wrist rotation fixes q5, q6 (two circles) and q7 (circle-point): at most 8 branches,
-// each a fixed amount of work. Everything is computed from the chain data at construction,
-// nothing is hard-wired, so the same code serves both arms (they are mirror images).
+// the wrist rotation fixes q5, q6 (two circles) and q7 (circle-point), each a subproblem of
+// subproblems.hpp: at most 8 branches, each a fixed amount of work. Everything is computed
+// from the chain data at construction, nothing is hard-wired, so the same code serves both
+// arms (they are mirror images).
 
 #include <array>
 #include <cstddef>
