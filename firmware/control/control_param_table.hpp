@@ -86,9 +86,9 @@ inline constexpr std::array kControlParamTable{
     TELEOP_PARAM_D(tracking_jump_m, "m", 0.05, 1.0,
                    "a larger move between two samples is a tracking glitch: 5 m/s at 50 Hz "
                    "(released code: 0.15 m)"),
-    TELEOP_PARAM_D(
-        quaternion_tolerance, "-", 1e-6, 0.1,
-        "on the squared norm minus 1: runtimes deliver ~1e-7 in float; 1e-3 catches corrupted packets"),
+    TELEOP_PARAM_D(quaternion_tolerance, "-", 1e-6, 0.1,
+                   "on the squared norm minus 1: runtimes deliver ~1e-7 in float; 1e-3 catches "
+                   "corrupted packets"),
     TELEOP_PARAM_D(head_offset_rad, "rad", -1.0, 1.0,
                    "theta_offset: the head looks 30 deg below the operator's gaze (Table I)"),
     TELEOP_PARAM_D(
@@ -161,14 +161,22 @@ inline constexpr std::array kControlParamTable{
 #undef TELEOP_PARAM_B
 #undef TELEOP_PARAM_E
 
-/// The entry named `name`, or nullptr.
-constexpr const ParamInfo* find_param(std::string_view name) noexcept {
-  for (const ParamInfo& p : kControlParamTable) {
-    if (p.name == name) {
-      return &p;
+/// The index of the entry named `name` in kControlParamTable; its size when there is none.
+/// (Indices, not pointers, in constant evaluation: a sanitizer build refuses pointer
+/// comparisons there.)
+constexpr std::size_t param_index(std::string_view name) noexcept {
+  for (std::size_t i = 0; i < kControlParamTable.size(); ++i) {
+    if (kControlParamTable[i].name == name) {
+      return i;
     }
   }
-  return nullptr;
+  return kControlParamTable.size();
+}
+
+/// The entry named `name`, or nullptr.
+constexpr const ParamInfo* find_param(std::string_view name) noexcept {
+  const std::size_t i = param_index(name);
+  return i < kControlParamTable.size() ? &kControlParamTable[i] : nullptr;
 }
 
 enum class ParamStatus : std::uint8_t {
@@ -217,7 +225,8 @@ inline constexpr std::array<std::array<std::string_view, 2>, 4> kOrdered{{
 }};
 constexpr bool ordered_pairs_named() noexcept {
   for (const auto& pair : kOrdered) {
-    if (find_param(pair[0]) == nullptr || find_param(pair[1]) == nullptr) {
+    if (param_index(pair[0]) == kControlParamTable.size() ||
+        param_index(pair[1]) == kControlParamTable.size()) {
       return false;
     }
   }
@@ -240,19 +249,19 @@ constexpr ParamCheck validate_params(const ControlParams& p) noexcept {
   }
   if (p.torso_repeat_interval_s != 0.0 && p.torso_repeat_interval_s * p.tick_rate_hz < 1.0) {
     c.status = ParamStatus::kBelowOneTick;
-    c.param = find_param("torso_repeat_interval_s");
+    c.param = &kControlParamTable[param_index("torso_repeat_interval_s")];
     return c;
   }
   for (const auto& pair : param_detail::kOrdered) {
-    const ParamInfo* lo = find_param(pair[0]);
-    const ParamInfo* hi = find_param(pair[1]);
-    if (lo == nullptr || hi == nullptr) {
+    const std::size_t lo = param_index(pair[0]);
+    const std::size_t hi = param_index(pair[1]);
+    if (lo == kControlParamTable.size() || hi == kControlParamTable.size()) {
       continue;  // cannot happen: ordered_pairs_named() holds
     }
-    if (!(lo->get(p) < hi->get(p))) {
+    if (!(kControlParamTable[lo].get(p) < kControlParamTable[hi].get(p))) {
       c.status = ParamStatus::kOrder;
-      c.param = lo;
-      c.other = hi;
+      c.param = &kControlParamTable[lo];
+      c.other = &kControlParamTable[hi];
       return c;
     }
   }
