@@ -18,6 +18,7 @@ concept RobotProfile = requires {
   { P::kSpec } -> std::convertible_to<const robots::RobotSpec&>;
   { P::kDefaultParams } -> std::convertible_to<ControlParams>;
   typename P::template ArmIk<S>;
-} && ArmIk<typename P::template ArmIk<S>, S> && validate_params(P::kDefaultParams).ok();
+}
+&&ArmIk<typename P::template ArmIk<S>, S>&& validate_params(P::kDefaultParams).ok();
 
 }  // namespace teleop::control

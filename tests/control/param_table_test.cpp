@@ -272,7 +272,9 @@ TEST(ParamText, IntegersMustBeWrittenAsIntegers) {
 TEST(ParamText, File_ByteOrderMarkAndEveryLineEnding) {
   ControlParams c = profiles::kTiagoParams;
   const ParamFileCheck r =
-      apply_param_text(c, "\xEF\xBB\xBF" "delta_arm_m = 0.6\r\ndamping_alpha = 0.3\rclutch = hold\n");
+      apply_param_text(c,
+                       "\xEF\xBB\xBF"
+                       "delta_arm_m = 0.6\r\ndamping_alpha = 0.3\rclutch = hold\n");
   ASSERT_TRUE(r.ok()) << static_cast<int>(r.check.status) << " line " << r.line;
   EXPECT_EQ(c.delta_arm_m, 0.6);
   EXPECT_EQ(c.damping_alpha, 0.3);

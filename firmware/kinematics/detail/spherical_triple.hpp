@@ -200,11 +200,10 @@ class SphericalTriple {
     // s_alpha = sqrt(1 - d^2) cannot fall below about sqrt(2 eps) unless d rounds to exactly
     // +-1, which depends on the target's rounding (FMA or not): in floating point the
     // singular band is a few sqrt(eps) wide, so every target takes the same branch.
-    const S singular =
-        math::ScalarTraits<S>::kIsFixedPoint
-            ? math::from_double<S>(1e3 * math::ScalarTraits<S>::kEpsilon)
-            : math::from_double<S>(4.0) *
-                  math::sqrt(math::from_double<S>(math::ScalarTraits<S>::kEpsilon));
+    const S singular = math::ScalarTraits<S>::kIsFixedPoint
+                           ? math::from_double<S>(1e3 * math::ScalarTraits<S>::kEpsilon)
+                           : math::from_double<S>(4.0) *
+                                 math::sqrt(math::from_double<S>(math::ScalarTraits<S>::kEpsilon));
     const S well_conditioned = math::from_double<S>(1e4) *
                                math::sqrt(math::from_double<S>(math::ScalarTraits<S>::kEpsilon));
     if (s_alpha < singular) {
