@@ -7,7 +7,6 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -75,10 +74,18 @@ std::set<std::string> declared_fields() {
     } else if (line.rfind("struct CoreConfig", 0) == 0) {
       break;  // the run's configuration, not a parameter
     }
-    static const std::regex kMember(R"(^  (double|int|bool|ClutchMode|ExtensionMeasure) (\w+) = )");
-    std::smatch m;
-    if (std::regex_search(line, m, kMember)) {
-      out.insert(prefix + m[2].str());
+    // A member line: two spaces, a type the table knows, a name, " = ".
+    for (const char* type : {"double ", "int ", "bool ", "ClutchMode ", "ExtensionMeasure "}) {
+      const std::string head = std::string("  ") + type;
+      if (line.rfind(head, 0) != 0) {
+        continue;
+      }
+      const std::size_t eq = line.find(" = ", head.size());
+      const std::string name = line.substr(head.size(), eq - head.size());
+      if (eq != std::string::npos && !name.empty() &&
+          name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_0123456789") == std::string::npos) {
+        out.insert(prefix + name);
+      }
     }
   }
   return out;
