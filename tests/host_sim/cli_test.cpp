@@ -11,27 +11,14 @@
 #include "host_sim/app.hpp"
 #include "host_sim/csv_operator.hpp"
 #include "host_sim/scene.hpp"
+#include "tests/host_sim/app_run.hpp"
 
 namespace teleop::host_sim {
 namespace {
 
-struct AppRun {
-  int code;
-  std::string out, err;
-};
-
-AppRun run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run_app(args, out, err);
-  return {code, out.str(), err.str()};
-}
-
-void expect_bad(const std::vector<std::string>& args, const std::string& fragment) {
-  const AppRun r = run(args);
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-}
+using app_testing::AppRun;
+using app_testing::expect_bad;
+using app_testing::run;
 
 TEST(Cli, DefaultsParse_WhenNoArguments) {
   const CliParse p = parse_cli({});

@@ -12,27 +12,14 @@
 #include "host_sim/app.hpp"
 #include "host_sim/cli.hpp"
 #include "host_sim/controller.hpp"
+#include "tests/host_sim/app_run.hpp"
 
 namespace teleop::host_sim {
 namespace {
 
-struct AppRun {
-  int code;
-  std::string out, err;
-};
-
-AppRun run(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = run_app(args, out, err);
-  return {code, out.str(), err.str()};
-}
-
-void expect_bad(const std::vector<std::string>& args, const std::string& fragment) {
-  const AppRun r = run(args);
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-}
+using app_testing::AppRun;
+using app_testing::expect_bad;
+using app_testing::run;
 
 std::string read_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
