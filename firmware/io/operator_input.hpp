@@ -43,6 +43,9 @@ struct OperatorInput {
   InputDevice device = InputDevice::kViveWand;
   TrackedPose<S> head;
   std::array<ControllerInput<S>, 2> hands{};  ///< [0] left, [1] right
+  /// Stop everything now (the operator side's e-stop packet, or the onboard program's
+  /// SIGINT): the core latches its e-stop. docs/safety.md.
+  bool estop = false;
 };
 
 }  // namespace teleop::io

@@ -44,6 +44,13 @@ enum InputFlag : std::uint32_t {
   kInputTrackingLostHead = 1U << 7,
 };
 
+/// The e-stop as the GUI shows it (Status::estop). docs/safety.md.
+enum class EstopState : std::uint8_t {
+  kClear = 0,     ///< not stopped
+  kLatched = 1,   ///< stopped: the stop request is still present
+  kReleased = 2,  ///< the request is gone; stopped until the operator confirms
+};
+
 template <class S>
 struct ArmStatus {
   bool engaged = false;  ///< active (true) or paused (false)
@@ -75,6 +82,8 @@ struct Status {
   S remaining_s = S(0);           ///< countdown when has_time_limit [s]
   std::uint32_t limits_hit = 0;   ///< LimitFlag bits
   std::uint32_t input_flags = 0;  ///< InputFlag bits
+  EstopState estop = EstopState::kClear;
+  bool guard_active = false;  ///< the LiDAR guard removed base velocity toward an obstacle
 };
 
 }  // namespace teleop::io
