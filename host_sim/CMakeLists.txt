@@ -1,12 +1,12 @@
 # host_sim: the host implementation of the HAL (Box2D world, kinematic arms, LiDAR, objects,
-# scenes, scripted operators, rendering) as one static library used by the executable, the
-# tests and the benchmark.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# scenes, scripted operators) as a static library used by the executable, the onboard
+# program's sim robot, the tests and the benchmark; the pictures and the program itself
+# (cairo) are a second library on top, so that the world builds where cairo is not there
+# (the aarch64 onboard build).
 find_library(BOX2D_LIBRARY box2d REQUIRED)
 find_path(BOX2D_INCLUDE_DIR box2d/box2d.h REQUIRED)
 
-add_library(teleop_host_sim STATIC
+add_library(teleop_host_sim_world STATIC
   physics_world.cpp
   lidar.cpp
   robot_plant.cpp
@@ -21,15 +21,23 @@ add_library(teleop_host_sim STATIC
   simulation.cpp
   tick_log.cpp
   run_report.cpp
-  render_topdown.cpp
-  render_gui.cpp
   cli.cpp
-  app.cpp
 )
-# Box2D and cairo are system headers: their warnings are not ours.
-target_include_directories(teleop_host_sim SYSTEM PUBLIC ${BOX2D_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS})
-target_link_libraries(teleop_host_sim PUBLIC teleop_firmware teleop_hal ${BOX2D_LIBRARY}
-                      ${CAIRO_LINK_LIBRARIES})
+# Box2D is a system header: its warnings are not ours.
+target_include_directories(teleop_host_sim_world SYSTEM PUBLIC ${BOX2D_INCLUDE_DIR})
+target_link_libraries(teleop_host_sim_world PUBLIC teleop_firmware teleop_hal ${BOX2D_LIBRARY})
 
-add_executable(host_sim main.cpp)
-target_link_libraries(host_sim PRIVATE teleop_host_sim)
+if(TELEOP_BUILD_HOST_SIM)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  add_library(teleop_host_sim STATIC
+    render_topdown.cpp
+    render_gui.cpp
+    app.cpp
+  )
+  target_include_directories(teleop_host_sim SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS})
+  target_link_libraries(teleop_host_sim PUBLIC teleop_host_sim_world ${CAIRO_LINK_LIBRARIES})
+
+  add_executable(host_sim main.cpp)
+  target_link_libraries(host_sim PRIVATE teleop_host_sim)
+endif()

@@ -23,7 +23,7 @@ function(teleop_add_test name)
 endfunction()
 
 # Each area owns its own folder and CMakeLists.txt.
-set(teleop_test_areas math kinematics fixed_point control measures protocol hal host_sim targets layers)
+set(teleop_test_areas math kinematics fixed_point control measures protocol hal host_sim onboard targets layers)
 if(CMAKE_CROSSCOMPILING)
   # Cross builds test the firmware (and the target trace); host_sim needs Box2D.
   set(teleop_test_areas math kinematics fixed_point control measures protocol targets)

@@ -1,0 +1,218 @@
+#include "hal/linux/onboard/onboard_app.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <memory>
+#include <ostream>
+
+#include "hal/linux/key_file.hpp"
+#include "hal/linux/onboard/link_report.hpp"
+#include "hal/linux/onboard/onboard_loop.hpp"
+#include "hal/linux/onboard/onboard_options.hpp"
+#include "hal/linux/onboard/realtime.hpp"
+#include "hal/linux/onboard/sim_robot.hpp"
+#include "hal/linux/random.hpp"
+#include "hal/linux/sodium_hmac.hpp"
+#include "hal/linux/udp_operator_link.hpp"
+#include "host_sim/cli.hpp"
+
+namespace teleop::onboard {
+
+namespace {
+
+// Set by the signal handler only; the loop reads it once per tick.
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+/// Installs the SIGINT/SIGTERM handlers for the run and restores the previous ones after.
+class SignalScope {
+ public:
+  SignalScope() {
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &old_int_);
+    ::sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalScope() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalScope(const SignalScope&) = delete;
+  SignalScope& operator=(const SignalScope&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+using Link = hal::UdpOperatorLink<double, hal::SodiumHmac128>;
+
+/// How long after a stop request the loop waits for the base to come to rest [s]: the
+/// base's hard deceleration brings it from full speed to zero well within this.
+constexpr double kStopGraceS = 3.0;
+
+std::string us(std::uint64_t ns) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f", static_cast<double>(ns) / 1000.0);
+  return b;
+}
+
+std::string loop_json(const LoopReport& r) {
+  std::string j = "  \"loop\": {\n";
+  j.append("    \"ticks\": ").append(std::to_string(r.ticks)).append(",\n");
+  j.append("    \"overruns\": ").append(std::to_string(r.overruns)).append(",\n");
+  j.append("    \"jitter_p50_us\": ").append(us(r.jitter.quantile_ns(0.5))).append(",\n");
+  j.append("    \"jitter_p99_us\": ").append(us(r.jitter.quantile_ns(0.99))).append(",\n");
+  j.append("    \"jitter_max_us\": ").append(us(r.jitter.max_ns())).append(",\n");
+  j.append("    \"latency_p50_us\": ").append(us(r.latency.quantile_ns(0.5))).append(",\n");
+  j.append("    \"latency_p99_us\": ").append(us(r.latency.quantile_ns(0.99))).append(",\n");
+  j.append("    \"latency_max_us\": ").append(us(r.latency.max_ns())).append("\n");
+  j.append("  }");
+  return j;
+}
+
+std::string loop_summary(const LoopReport& r) {
+  std::string s;
+  s.append("  ticks          ").append(std::to_string(r.ticks));
+  s.append(" (").append(std::to_string(r.overruns)).append(" overruns)\n");
+  s.append("  tick jitter    p50 ").append(us(r.jitter.quantile_ns(0.5)));
+  s.append(" us  p99 ").append(us(r.jitter.quantile_ns(0.99)));
+  s.append(" us  max ").append(us(r.jitter.max_ns())).append(" us\n");
+  s.append("  rx->command    p50 ").append(us(r.latency.quantile_ns(0.5)));
+  s.append(" us  p99 ").append(us(r.latency.quantile_ns(0.99)));
+  s.append(" us  max ").append(us(r.latency.max_ns())).append(" us  (");
+  s.append(std::to_string(r.latency.count())).append(" inputs)\n");
+  return s;
+}
+
+}  // namespace
+
+int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const OnboardParse parsed = parse_onboard_cli(args);
+  if (!parsed.ok()) {
+    err << "teleop_onboard: " << parsed.error << "\n";
+    return 2;
+  }
+  const OnboardOptions& o = parsed.options;
+  if (o.help) {
+    out << onboard_usage();
+    return 0;
+  }
+  const hal::KeyFileResult key = hal::load_key_file(o.key_file.c_str());
+  if (!key.ok()) {
+    err << "teleop_onboard: " << o.key_file << ": " << hal::key_file_message(key) << "\n";
+    return 2;
+  }
+  host_sim::CliOptions po;
+  po.profile = o.profile;
+  po.params_file = o.params_file;
+  po.param_sets = o.param_sets;
+  const host_sim::ParamsLoad params = host_sim::load_params(po);
+  if (!params.ok()) {
+    err << "teleop_onboard: " << params.error << "\n";
+    return 2;
+  }
+  SimRobotOptions so;
+  so.scene = o.scene;
+  so.profile = o.profile;
+  so.params = params.params;
+  so.out_dir = o.out_dir;
+  so.seconds = o.seconds;
+  so.seed = o.seed;
+  std::string error;
+  const std::unique_ptr<SimRobotView> robot = make_sim_robot(so, error);
+  if (robot == nullptr) {
+    err << "teleop_onboard: " << error << "\n";
+    return error.rfind("cannot", 0) == 0 ? 1 : 2;
+  }
+
+  const hal::SodiumHmac128 auth(key.key);
+  hal::UdpLinkConfig lc;
+  lc.bind_address = o.listen_address.c_str();
+  lc.bind_port = o.listen_port;
+  if (o.clock == ClockMode::kSim) {
+    lc.max_datagrams_per_poll = 1;  // one datagram per simulated tick: the sender's pacing
+  }
+  // The link object holds fixed buffers; it is made once, before the first tick.
+  const auto link = std::make_unique<Link>();
+  if (link->open(lc, auth, hal::random_u64()) != hal::LinkStatus::kOk) {
+    err << "teleop_onboard: cannot listen on " << o.listen_address << ":" << o.listen_port
+        << "\n";
+    return 1;
+  }
+  if (o.realtime) {
+    const RealtimeResult rt = enable_realtime(80);
+    err << rt.warnings;
+  }
+  const auto period_ns =
+      static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
+  TickTimer timer(o.clock, period_ns);
+  const auto loop = std::make_unique<OnboardLoop<Link>>(*link, *robot, timer);
+  out << "teleop_onboard: listening on " << o.listen_address << ":" << link->local_port()
+      << " (" << (o.clock == ClockMode::kSim ? "sim" : "wall") << " clock, "
+      << static_cast<int>(1.0 / robot->period_s() + 0.5) << " Hz)\n"
+      << std::flush;
+
+  const SignalScope signals;
+  const auto grace_ticks = static_cast<std::uint64_t>(kStopGraceS / robot->period_s());
+  std::uint64_t stop_tick = 0;
+  std::string ended = "time cap";
+  const int sim_timeout_ms = static_cast<int>(o.sim_timeout_s * 1000.0);
+  bool bound = false;
+  timer.start();
+  for (;;) {
+    if (g_signal != 0 && !loop->stop_requested()) {
+      loop->request_stop();
+      stop_tick = loop->report().ticks;
+    }
+    if (loop->stop_requested()) {
+      const std::uint64_t since = loop->report().ticks - stop_tick;
+      if ((since > 0 && robot->base_stopped()) || since >= grace_ticks) {
+        ended = since >= grace_ticks ? "signal (base still moving at the grace time)" : "signal";
+        break;
+      }
+    }
+    bool running = true;
+    if (o.clock == ClockMode::kWall) {
+      running = loop->tick(timer.wait());
+    } else {
+      // One tick per datagram; the clock starts once the operator is bound.
+      if (!link->wait_readable(sim_timeout_ms)) {
+        ended = "sim clock: no datagram for --sim-timeout";
+        break;
+      }
+      if (!bound) {
+        loop->poll();
+        bound = link->has_input();
+        if (bound) {
+          running = loop->tick(0, false);
+          (void)timer.wait();
+        }
+      } else {
+        running = loop->tick(0);
+        (void)timer.wait();
+      }
+    }
+    if (!running) {
+      break;
+    }
+  }
+
+  const LoopReport& rep = loop->report();
+  std::string extra = loop_json(rep);
+  extra.append(",\n").append(link_json(link->counters()));
+  const std::string written = robot->finish(extra);
+  out << "teleop_onboard: ended by " << ended << "\n" << loop_summary(rep)
+      << link_summary(link->counters()) << "  outputs        " << o.out_dir
+      << "/{log.csv,measures.json,topdown.png,gui.png}\n";
+  if (!written.empty()) {
+    err << "teleop_onboard: " << written << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace teleop::onboard

@@ -1,0 +1,44 @@
+#pragma once
+// The teleop_onboard command line: parsing and validation, apart from running, so that every
+// bad-argument path is testable without opening a socket.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hal/linux/onboard/tick_timer.hpp"
+
+namespace teleop::onboard {
+
+struct OnboardOptions {
+  bool help = false;
+  std::string key_file;                   ///< --key FILE (required)
+  std::string robot = "sim";              ///< --robot: the robot side (sim)
+  std::string scene;                      ///< --scene NAME for --robot sim (empty: default)
+  std::string profile = "tiago";          ///< --profile
+  std::string params_file;                ///< --params FILE
+  std::vector<std::string> param_sets;    ///< --param NAME=VALUE, in order
+  std::string listen_address = "0.0.0.0";  ///< --listen ADDR:PORT
+  std::uint16_t listen_port = 47800;
+  ClockMode clock = ClockMode::kWall;  ///< --clock wall|sim
+  bool realtime = false;               ///< --realtime
+  double seconds = 0.0;                ///< --seconds: run length cap [s] (0: the robot's own)
+  std::uint32_t seed = 1;              ///< --seed: the sim robot's scene jitter
+  std::string out_dir = "onboard_out";  ///< --out DIR
+  double sim_timeout_s = 5.0;  ///< --sim-timeout: sim clock ends when no datagram for this long
+};
+
+struct OnboardParse {
+  OnboardOptions options;
+  std::string error;  ///< empty when valid; else one line for the user
+  bool ok() const noexcept { return error.empty(); }
+};
+
+OnboardParse parse_onboard_cli(const std::vector<std::string>& args);
+
+/// "ADDR:PORT" with a dotted IPv4 address and a port in [0, 65535] (0: any free port).
+bool parse_endpoint(const std::string& text, std::string& address, std::uint16_t& port);
+
+std::string onboard_usage();
+
+}  // namespace teleop::onboard
