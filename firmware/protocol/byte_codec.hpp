@@ -29,6 +29,13 @@ constexpr void put_u32(std::span<std::uint8_t> b, std::size_t at, std::uint32_t 
   }
 }
 
+/// Writes `v` little-endian at `at`.
+constexpr void put_u64(std::span<std::uint8_t> b, std::size_t at, std::uint64_t v) noexcept {
+  for (std::size_t i = 0; i < 8; ++i) {
+    b[at + i] = static_cast<std::uint8_t>((v >> (8U * i)) & 0xFFU);
+  }
+}
+
 /// Writes the binary32 bit pattern of `v` little-endian at `at`.
 constexpr void put_f32(std::span<std::uint8_t> b, std::size_t at, float v) noexcept {
   put_u32(b, at, std::bit_cast<std::uint32_t>(v));
@@ -49,6 +56,15 @@ constexpr std::uint32_t get_u32(std::span<const std::uint8_t> b, std::size_t at)
   std::uint32_t v = 0;
   for (std::size_t i = 0; i < 4; ++i) {
     v |= static_cast<std::uint32_t>(b[at + i]) << (8U * i);
+  }
+  return v;
+}
+
+/// Reads a little-endian u64 at `at`.
+constexpr std::uint64_t get_u64(std::span<const std::uint8_t> b, std::size_t at) noexcept {
+  std::uint64_t v = 0;
+  for (std::size_t i = 0; i < 8; ++i) {
+    v |= static_cast<std::uint64_t>(b[at + i]) << (8U * i);
   }
   return v;
 }

@@ -1,11 +1,13 @@
 #pragma once
-// What every packet on the onboard link shares: the result codes, the 12-byte header
-// (magic, version, flags, length, sequence) and the CRC-32 trailer. Layouts: docs/protocol.md.
+// What both packets of the onboard link share (version 2): the 40-byte authenticated header
+// (magic, version, flags, length, session, counter, timestamp, peer), the 16-byte tag that
+// ends every packet, the frame checks and the float wire conversions. Layouts:
+// docs/protocol.md.
 //
-// Checks run in a fixed order, so each corruption has one answer: size, magic, version,
-// length, CRC, then the values. A packet is accepted only if every check passes.
+// The header is covered by the tag like the payload, so nothing in it can be changed in
+// transit; the frame checks here only reject what is cheaply recognised as not ours before
+// any tag is computed.
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -13,19 +15,17 @@
 
 #include "firmware/math/scalar.hpp"
 #include "firmware/protocol/byte_codec.hpp"
-#include "firmware/protocol/crc32.hpp"
 
 namespace teleop::protocol {
 
-/// Outcome of encode or decode.
+/// Outcome of an encode or of the frame check.
 enum class ProtocolStatus : std::uint8_t {
   kOk = 0,
-  kTooShort = 1,    ///< buffer smaller than the packet (encode) or than its length (decode)
+  kTooShort = 1,    ///< buffer smaller than the packet (encode) or than a header + tag
   kBadMagic = 2,    ///< not this packet type
-  kBadVersion = 3,  ///< a layout version this build does not speak
-  kBadLength = 4,   ///< length field or datagram size differs from the layout's size
-  kBadCrc = 5,      ///< CRC-32 mismatch: corrupted in transit
-  kBadValue = 6,    ///< a field is NaN/Inf, out of its range, or a reserved bit is set
+  kBadLength = 3,   ///< length field differs from the datagram size or the layout's size
+  kBadVersion = 4,  ///< a layout version this build does not speak
+  kBadValue = 5,    ///< a field is NaN/Inf, out of its range, or a reserved bit is set
 };
 
 /// A short name for logs ("ok", "too_short", ...).
@@ -37,12 +37,10 @@ constexpr const char* to_string(ProtocolStatus s) noexcept {
       return "too_short";
     case ProtocolStatus::kBadMagic:
       return "bad_magic";
-    case ProtocolStatus::kBadVersion:
-      return "bad_version";
     case ProtocolStatus::kBadLength:
       return "bad_length";
-    case ProtocolStatus::kBadCrc:
-      return "bad_crc";
+    case ProtocolStatus::kBadVersion:
+      return "bad_version";
     case ProtocolStatus::kBadValue:
       return "bad_value";
   }
@@ -55,24 +53,31 @@ struct EncodeResult {
   std::size_t size = 0;  ///< [bytes]
 };
 
-/// Result of a decode: `value` is meaningful only when status is kOk (else default).
-template <class T>
-struct DecodeResult {
-  ProtocolStatus status = ProtocolStatus::kOk;
-  T value{};
-  constexpr bool ok() const noexcept { return status == ProtocolStatus::kOk; }
-};
-
-inline constexpr std::uint8_t kProtocolVersion = 1;
-inline constexpr std::size_t kHeaderBytes = 12;
-inline constexpr std::size_t kCrcBytes = 4;
+inline constexpr std::uint8_t kProtocolVersion = 2;
+inline constexpr std::size_t kHeaderBytes = 40;
+/// HMAC-SHA-256 truncated to 128 bits (docs/decisions.md).
+inline constexpr std::size_t kTagBytes = 16;
 
 /// Header field offsets [bytes].
 inline constexpr std::size_t kOffMagic = 0;
 inline constexpr std::size_t kOffVersion = 4;
 inline constexpr std::size_t kOffFlags = 5;
 inline constexpr std::size_t kOffLength = 6;
-inline constexpr std::size_t kOffSequence = 8;
+inline constexpr std::size_t kOffSession = 8;
+inline constexpr std::size_t kOffCounter = 16;
+inline constexpr std::size_t kOffTimestamp = 24;
+inline constexpr std::size_t kOffPeer = 32;
+
+/// The header's variable fields (magic, version and length follow from the packet type).
+struct Header {
+  std::uint8_t flags = 0;
+  std::uint64_t session_id = 0;    ///< the sender's random session id, never 0
+  std::uint64_t counter = 0;       ///< per session: 1, 2, 3, ...
+  std::uint64_t timestamp_ns = 0;  ///< the sender's monotonic clock [ns]
+  /// Operator packets: the robot nonce they are bound to (0 before it is known). Status
+  /// packets: the operator session the robot answers (0 if none).
+  std::uint64_t peer = 0;
+};
 
 /// Four ASCII bytes as the little-endian u32 they are on the wire.
 constexpr std::uint32_t magic(char a, char b, char c, char d) noexcept {
@@ -82,49 +87,55 @@ constexpr std::uint32_t magic(char a, char b, char c, char d) noexcept {
          static_cast<std::uint32_t>(static_cast<std::uint8_t>(d)) << 24;
 }
 
-/// Writes the header of a `size`-byte packet (size includes header and CRC).
+/// Writes the header of a `size`-byte packet (size includes header and tag).
 constexpr void put_header(std::span<std::uint8_t> b, std::uint32_t packet_magic, std::size_t size,
-                          std::uint32_t sequence) noexcept {
+                          const Header& h) noexcept {
   put_u32(b, kOffMagic, packet_magic);
   put_u8(b, kOffVersion, kProtocolVersion);
-  put_u8(b, kOffFlags, 0);
+  put_u8(b, kOffFlags, h.flags);
   put_u16(b, kOffLength, static_cast<std::uint16_t>(size));
-  put_u32(b, kOffSequence, sequence);
+  put_u64(b, kOffSession, h.session_id);
+  put_u64(b, kOffCounter, h.counter);
+  put_u64(b, kOffTimestamp, h.timestamp_ns);
+  put_u64(b, kOffPeer, h.peer);
 }
 
-/// Appends the CRC-32 of the first size - 4 bytes as the last four.
-constexpr void put_crc(std::span<std::uint8_t> b, std::size_t size) noexcept {
-  put_u32(b, size - kCrcBytes, crc32(b.first(size - kCrcBytes)));
+/// Reads the variable header fields. Call only on a buffer of at least kHeaderBytes.
+constexpr Header get_header(std::span<const std::uint8_t> b) noexcept {
+  return Header{get_u8(b, kOffFlags), get_u64(b, kOffSession), get_u64(b, kOffCounter),
+                get_u64(b, kOffTimestamp), get_u64(b, kOffPeer)};
 }
 
-/// Checks size, magic, version, flags, length and CRC of a packet of fixed `size` bytes.
+/// The checks before any tag is computed, in this order: at least a header and a tag
+/// (kTooShort), the magic (kBadMagic), the length field equal to both the datagram size and
+/// the layout's `size` (kBadLength), the version (kBadVersion).
 constexpr ProtocolStatus check_frame(std::span<const std::uint8_t> b, std::uint32_t packet_magic,
                                      std::size_t size) noexcept {
-  if (b.size() < kHeaderBytes + kCrcBytes) {
+  if (b.size() < kHeaderBytes + kTagBytes) {
     return ProtocolStatus::kTooShort;
   }
   if (get_u32(b, kOffMagic) != packet_magic) {
     return ProtocolStatus::kBadMagic;
   }
+  const std::uint16_t length = get_u16(b, kOffLength);
+  if (length != b.size() || length != size) {
+    return ProtocolStatus::kBadLength;
+  }
   if (get_u8(b, kOffVersion) != kProtocolVersion) {
     return ProtocolStatus::kBadVersion;
   }
-  if (get_u16(b, kOffLength) != size) {
-    return ProtocolStatus::kBadLength;
-  }
-  if (b.size() < size) {
-    return ProtocolStatus::kTooShort;  // truncated in transit
-  }
-  if (b.size() > size) {
-    return ProtocolStatus::kBadLength;  // trailing bytes: not one packet per datagram
-  }
-  if (get_u32(b, size - kCrcBytes) != crc32(b.first(size - kCrcBytes))) {
-    return ProtocolStatus::kBadCrc;
-  }
-  if (get_u8(b, kOffFlags) != 0) {
-    return ProtocolStatus::kBadValue;  // reserved in version 1
-  }
   return ProtocolStatus::kOk;
+}
+
+/// The bytes a tag covers: everything before the last kTagBytes. `b` holds one whole packet.
+constexpr std::span<const std::uint8_t> tagged_part(std::span<const std::uint8_t> b) noexcept {
+  return b.first(b.size() - kTagBytes);
+}
+
+/// The tag: the last kTagBytes of one whole packet.
+constexpr std::span<const std::uint8_t, kTagBytes> tag_part(
+    std::span<const std::uint8_t> b) noexcept {
+  return b.last<kTagBytes>();
 }
 
 /// True when `v` is finite and within [lo, hi]. On the float wire value, before conversion

@@ -1,11 +1,12 @@
 #pragma once
-// The onboard link on Linux: one non-blocking UDP socket that receives operator-input packets
-// from the VR PC and sends status packets to the headset GUI. Each poll drains what has
-// arrived (bounded), keeps the newest valid OperatorInput and counts what it drops, so a tick
-// never waits on the network. POSIX sockets are allowed here only (hal/linux/); no heap.
-//
-// Status goes to a configured address, or else back to the sender of the newest accepted
-// input (the VR PC runs the GUI), so a default set-up needs one port on each side.
+// The robot's end of the authenticated operator link on Linux: one non-blocking UDP socket.
+// Each poll drains what has arrived (bounded), runs every datagram through the
+// protocol::OperatorLinkGuard and keeps the newest authentic input, so a tick never waits
+// on the network and garbage ahead of the real packet cannot hide it. Status goes only to
+// the address of the newest accepted packet, at a bounded rate; an authentic packet that is
+// not bound to this robot's nonce (an operator that has not learned it yet, or one from
+// before a restart) gets a status answer at a bounded rate too, so the operator can learn
+// the nonce and rebind. POSIX sockets are allowed here only (hal/linux/); no heap.
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -17,13 +18,17 @@
 #include <cerrno>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "firmware/io/operator_input.hpp"
 #include "firmware/io/status.hpp"
+#include "firmware/protocol/authenticator.hpp"
 #include "firmware/protocol/operator_input_packet.hpp"
-#include "firmware/protocol/sequence_filter.hpp"
+#include "firmware/protocol/operator_link_guard.hpp"
 #include "firmware/protocol/status_packet.hpp"
+#include "hal/linux/monotonic_clock.hpp"
+#include "hal/linux/random.hpp"
 
 namespace teleop::hal {
 
@@ -34,38 +39,38 @@ enum class LinkStatus : std::uint8_t {
   kBadAddress = 2,     ///< not a dotted IPv4 address
   kSocketError = 3,    ///< socket() failed
   kBindError = 4,      ///< bind() failed (port in use, address not local)
-  kNoDestination = 5,  ///< no status address configured and no input received yet
+  kNoDestination = 5,  ///< no authenticated operator packet accepted yet
   kEncodeError = 6,    ///< the status holds a value the packet rejects (NaN, range)
   kSendError = 7,      ///< sendto() failed or would block: this status is dropped
+  kNotDue = 8,         ///< less than status_period_ns since the last status: not sent
+  kBadNonce = 9,       ///< open() with robot nonce 0
 };
 
-/// Where the link listens and where status goes.
+/// Where the link listens and its rate limits.
 struct UdpLinkConfig {
-  const char* bind_address = "0.0.0.0";       ///< dotted IPv4 to listen on
-  std::uint16_t bind_port = 0;                ///< 0: an ephemeral port (see local_port())
-  const char* status_address = nullptr;       ///< nullptr: reply to the newest input's sender
-  std::uint16_t status_port = 0;              ///< used with status_address
-  std::uint32_t max_datagrams_per_poll = 64;  ///< bound on one poll's work
-  std::uint32_t restart_window = 1024;        ///< protocol::SequenceFilter's window [packets]
+  const char* bind_address = "0.0.0.0";        ///< dotted IPv4 to listen on
+  std::uint16_t bind_port = 0;                 ///< 0: an ephemeral port (see local_port())
+  std::uint32_t max_datagrams_per_poll = 256;  ///< bound on one poll's receive work
+  std::uint64_t status_period_ns = 20'000'000;         ///< least time between statuses [ns]
+  std::uint64_t unbound_reply_period_ns = 100'000'000;  ///< least time between answers [ns]
+  protocol::GuardConfig guard{};
 };
 
-/// What the link has seen since open().
+/// What the link itself has seen since open() (the guard counts each verdict).
 struct LinkCounters {
-  std::uint32_t datagrams = 0;   ///< received, of any content
-  std::uint32_t accepted = 0;    ///< valid and newer: became the latest input
-  std::uint32_t malformed = 0;   ///< failed decode (see by_status)
-  std::uint32_t stale = 0;       ///< valid but older than the latest (reordered, late)
-  std::uint32_t duplicates = 0;  ///< valid with the latest's sequence
-  std::uint32_t restarts = 0;    ///< accepted as a sender restart
+  std::uint32_t datagrams = 0;  ///< received, of any content
+  std::uint32_t oversize = 0;   ///< larger than one MTU: dropped before the guard
   std::uint32_t receive_errors = 0;
-  std::uint32_t status_sent = 0;
-  std::uint32_t send_errors = 0;  ///< kEncodeError, kSendError
-  /// Decode failures by protocol::ProtocolStatus value (index 0, kOk, stays 0).
-  std::array<std::uint32_t, 7> by_status{};
+  std::uint32_t status_sent = 0;      ///< to the authenticated operator
+  std::uint32_t unbound_replies = 0;  ///< status answers to unbound packets
+  std::uint32_t encode_errors = 0;
+  std::uint32_t send_errors = 0;
+  std::uint32_t nonce_rotations = 0;  ///< the guard's retired table filled up
 };
 
-/// The onboard UDP link for a core of scalar S. Not copyable (it owns a socket).
-template <class S>
+/// The robot's UDP link for a core of scalar S, authenticated by A. Not copyable (it owns a
+/// socket). Holds a reference to the authenticator given to open().
+template <class S, protocol::MessageAuthenticator A>
 class UdpOperatorLink {
  public:
   UdpOperatorLink() noexcept = default;
@@ -73,21 +78,18 @@ class UdpOperatorLink {
   UdpOperatorLink& operator=(const UdpOperatorLink&) = delete;
   ~UdpOperatorLink() { close(); }
 
-  /// Opens and binds the socket (closing any previous one) and resets input and counters.
-  LinkStatus open(const UdpLinkConfig& config) noexcept {
+  /// Opens and binds the socket (closing any previous one) and starts a fresh guard with
+  /// `robot_nonce` (random, never 0: hal::random_u64()); resets input and counters.
+  LinkStatus open(const UdpLinkConfig& config, const A& auth, std::uint64_t robot_nonce) noexcept {
     close();
     reset_state();
     config_ = config;
-    filter_ = protocol::SequenceFilter(config.restart_window);
+    if (robot_nonce == 0) {
+      return LinkStatus::kBadNonce;
+    }
     sockaddr_in local{};
     if (!make_address(config.bind_address, config.bind_port, local)) {
       return LinkStatus::kBadAddress;
-    }
-    if (config.status_address != nullptr) {
-      if (!make_address(config.status_address, config.status_port, dest_)) {
-        return LinkStatus::kBadAddress;
-      }
-      has_dest_ = true;
     }
     fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
     if (fd_ < 0) {
@@ -97,6 +99,8 @@ class UdpOperatorLink {
       close();
       return LinkStatus::kBindError;
     }
+    auth_ = &auth;
+    guard_.emplace(auth, robot_nonce, config.guard);
     return LinkStatus::kOk;
   }
 
@@ -120,7 +124,7 @@ class UdpOperatorLink {
     return ntohs(a.sin_port);
   }
 
-  /// Waits up to `timeout_ms` [ms] for a datagram (0: just check). For loops and tests
+  /// Waits up to `timeout_ms` [ms] for a datagram (0: just check). For tools and tests
   /// that have nothing else to do; the control loop itself only calls poll_input().
   bool wait_readable(int timeout_ms) const noexcept {
     if (fd_ < 0) {
@@ -130,11 +134,17 @@ class UdpOperatorLink {
     return ::poll(&p, 1, timeout_ms) > 0 && (p.revents & POLLIN) != 0;
   }
 
-  /// Receives every pending datagram (at most max_datagrams_per_poll), without blocking.
-  /// Returns how many became the latest input in turn.
-  std::uint32_t poll_input() noexcept {
+  /// One tick's receive: starts the guard's tick, then receives every pending datagram (at
+  /// most max_datagrams_per_poll) without blocking, all stamped `now_ns` [ns, monotonic].
+  /// Every datagram goes through the guard; each accepted one is newer than the last, so
+  /// the newest authentic packet wins. Returns how many were accepted.
+  std::uint32_t poll_input(std::uint64_t now_ns) noexcept {
+    if (fd_ < 0 || !guard_) {
+      return 0;
+    }
+    guard_->begin_tick();
     std::uint32_t accepted_now = 0;
-    for (std::uint32_t i = 0; fd_ >= 0 && i < config_.max_datagrams_per_poll; ++i) {
+    for (std::uint32_t i = 0; i < config_.max_datagrams_per_poll; ++i) {
       sockaddr_in from{};
       socklen_t from_len = sizeof(from);
       const ssize_t n = ::recvfrom(fd_, rx_.data(), rx_.size(), MSG_DONTWAIT | MSG_TRUNC,
@@ -150,87 +160,126 @@ class UdpOperatorLink {
       }
       ++counters_.datagrams;
       // MSG_TRUNC makes n the datagram's real size: one larger than the buffer is not ours.
-      const std::size_t size =
-          static_cast<std::size_t>(n) <= rx_.size() ? static_cast<std::size_t>(n) : rx_.size();
-      const auto r =
-          protocol::decode_operator_input<S>(std::span<const std::uint8_t>(rx_.data(), size));
-      if (!r.ok() || static_cast<std::size_t>(n) > rx_.size()) {
-        const auto code = r.ok() ? protocol::ProtocolStatus::kBadLength : r.status;
-        ++counters_.malformed;
-        ++counters_.by_status[static_cast<std::size_t>(code)];
+      if (static_cast<std::size_t>(n) > rx_.size()) {
+        ++counters_.oversize;
         continue;
       }
-      const protocol::SequenceVerdict v = filter_.check(r.value.sequence);
-      if (v == protocol::SequenceVerdict::kDuplicate) {
-        ++counters_.duplicates;
-        continue;
+      const std::span<const std::uint8_t> d(rx_.data(), static_cast<std::size_t>(n));
+      const protocol::Verdict v = guard_->check(d, now_ns, candidate_);
+      if (v == protocol::Verdict::kAccepted) {
+        latest_ = candidate_;
+        has_input_ = true;
+        latest_rx_ns_ = now_ns;
+        sender_ = from;
+        has_sender_ = true;
+        ++accepted_now;
+      } else if (v == protocol::Verdict::kUnbound) {
+        // Authentic (the tag passed): remember whom to tell the nonce; answered at a
+        // bounded rate by send_status().
+        unbound_to_ = from;
+        unbound_session_ = protocol::get_header(d).session_id;
+        has_unbound_ = true;
       }
-      if (v == protocol::SequenceVerdict::kStale) {
-        ++counters_.stale;
-        continue;
+      if (guard_->nonce_rotation_due() && guard_->rotate_nonce(random_u64())) {
+        ++counters_.nonce_rotations;
       }
-      if (v == protocol::SequenceVerdict::kRestart) {
-        ++counters_.restarts;
-      }
-      latest_ = r.value;
-      has_input_ = true;
-      sender_ = from;
-      has_sender_ = true;
-      ++counters_.accepted;
-      ++accepted_now;
     }
     return accepted_now;
   }
 
-  /// True once a valid input has been accepted.
+  /// True once an authentic input has been accepted.
   bool has_input() const noexcept { return has_input_; }
-
-  /// The newest accepted input (default-constructed, sequence 0, before the first).
+  /// The newest accepted input (default-constructed before the first).
   const io::OperatorInput<S>& latest() const noexcept { return latest_; }
+  /// The poll time at which latest() was accepted [ns] (0 before the first).
+  std::uint64_t latest_rx_ns() const noexcept { return latest_rx_ns_; }
+  /// The accepted operator session id (0 before the first).
+  std::uint64_t operator_session() const noexcept { return guard_ ? guard_->session() : 0; }
+  /// This robot session's nonce (0 when not open).
+  std::uint64_t robot_nonce() const noexcept { return guard_ ? guard_->nonce() : 0; }
 
-  /// HAL read_input: polls, then copies the newest input (the previous one again, same
+  /// Sends, without blocking: first a pending answer to an unbound packet (at most once per
+  /// unbound_reply_period_ns), then `s` to the sender of the newest accepted packet if
+  /// status_period_ns has passed since the last one. Returns the regular send's outcome.
+  LinkStatus send_status(const io::Status<S>& s, std::uint64_t now_ns) noexcept {
+    if (fd_ < 0 || !guard_) {
+      return LinkStatus::kNotOpen;
+    }
+    if (has_unbound_ && due(now_ns, last_unbound_ns_, has_replied_, config_.unbound_reply_period_ns)) {
+      has_unbound_ = false;
+      if (send_one(s, now_ns, unbound_session_, unbound_to_) == LinkStatus::kOk) {
+        ++counters_.unbound_replies;
+        last_unbound_ns_ = now_ns;
+        has_replied_ = true;
+      }
+    }
+    if (!has_sender_) {
+      return LinkStatus::kNoDestination;
+    }
+    if (!due(now_ns, last_status_ns_, has_sent_, config_.status_period_ns)) {
+      return LinkStatus::kNotDue;
+    }
+    const LinkStatus r = send_one(s, now_ns, guard_->session(), sender_);
+    if (r == LinkStatus::kOk) {
+      ++counters_.status_sent;
+      last_status_ns_ = now_ns;
+      has_sent_ = true;
+    }
+    return r;
+  }
+
+  /// HAL read_input: polls now, then copies the newest input (the previous one again, same
   /// sequence, when nothing new arrived, so the core can see the link go stale).
   void read_input(io::OperatorInput<S>& in) noexcept {
-    poll_input();
+    poll_input(monotonic_ns());
     in = latest_;
   }
 
-  /// Encodes and sends one status packet without blocking.
-  LinkStatus send_status(const io::Status<S>& s) noexcept {
-    if (fd_ < 0) {
-      return LinkStatus::kNotOpen;
-    }
-    const sockaddr_in* to = has_dest_ ? &dest_ : (has_sender_ ? &sender_ : nullptr);
-    if (to == nullptr) {
-      return LinkStatus::kNoDestination;
-    }
-    const protocol::EncodeResult e = protocol::encode(s, std::span<std::uint8_t>(tx_));
+  /// HAL publish_status: send_status() now, the outcome left in the counters.
+  void publish_status(const io::Status<S>& s) noexcept { (void)send_status(s, monotonic_ns()); }
+
+  const LinkCounters& counters() const noexcept { return counters_; }
+  /// The guard's per-verdict counters (all zero when not open).
+  protocol::GuardCounters guard_counters() const noexcept {
+    return guard_ ? guard_->counters() : protocol::GuardCounters{};
+  }
+
+ private:
+  static bool due(std::uint64_t now, std::uint64_t last, bool has_last,
+                  std::uint64_t period) noexcept {
+    return !has_last || now - last >= period;
+  }
+
+  LinkStatus send_one(const io::Status<S>& s, std::uint64_t now_ns, std::uint64_t peer,
+                      const sockaddr_in& to) noexcept {
+    const protocol::Header h{0, guard_->nonce(), status_counter_ + 1, now_ns, peer};
+    const protocol::EncodeResult e = protocol::encode_status(s, h, *auth_, std::span(tx_));
     if (e.status != protocol::ProtocolStatus::kOk) {
-      ++counters_.send_errors;
+      ++counters_.encode_errors;
       return LinkStatus::kEncodeError;
     }
+    ++status_counter_;  // consumed even if the send fails: a counter is never reused
     const ssize_t n = ::sendto(fd_, tx_.data(), e.size, MSG_DONTWAIT | MSG_NOSIGNAL,
-                               as_sockaddr(to), sizeof(*to));
+                               as_sockaddr(&to), sizeof(to));
     if (n != static_cast<ssize_t>(e.size)) {
       ++counters_.send_errors;
       return LinkStatus::kSendError;
     }
-    ++counters_.status_sent;
     return LinkStatus::kOk;
   }
 
-  /// HAL publish_status: send_status() with the outcome left in the counters.
-  void publish_status(const io::Status<S>& s) noexcept { (void)send_status(s); }
-
-  const LinkCounters& counters() const noexcept { return counters_; }
-
- private:
   // Everything open() resets, so that re-opening starts from a clean state.
   void reset_state() noexcept {
+    guard_.reset();
+    auth_ = nullptr;
     latest_ = io::OperatorInput<S>{};
     has_input_ = false;
+    latest_rx_ns_ = 0;
     has_sender_ = false;
-    has_dest_ = false;
+    has_unbound_ = false;
+    has_sent_ = false;
+    has_replied_ = false;
+    status_counter_ = 0;
     counters_ = LinkCounters{};
   }
 
@@ -249,15 +298,24 @@ class UdpOperatorLink {
 
   int fd_ = -1;
   UdpLinkConfig config_{};
-  protocol::SequenceFilter filter_{};
+  const A* auth_ = nullptr;
+  std::optional<protocol::OperatorLinkGuard<S, A>> guard_{};
   io::OperatorInput<S> latest_{};
+  io::OperatorInput<S> candidate_{};
   bool has_input_ = false;
+  std::uint64_t latest_rx_ns_ = 0;
   sockaddr_in sender_{};
   bool has_sender_ = false;
-  sockaddr_in dest_{};
-  bool has_dest_ = false;
+  sockaddr_in unbound_to_{};
+  std::uint64_t unbound_session_ = 0;
+  bool has_unbound_ = false;
+  std::uint64_t last_status_ns_ = 0;
+  bool has_sent_ = false;
+  std::uint64_t last_unbound_ns_ = 0;
+  bool has_replied_ = false;
+  std::uint64_t status_counter_ = 0;
   LinkCounters counters_{};
-  // One MTU: an operator-input packet is 144 bytes; anything larger is rejected as such.
+  // One MTU: an operator packet is 184 bytes; anything larger is rejected as such.
   std::array<std::uint8_t, 1500> rx_{};
   std::array<std::uint8_t, protocol::kStatusBytes> tx_{};
 };

@@ -1,4 +1,5 @@
-// The operator-input packet: byte layout, round trips and every error path.
+// The operator-input packet, version 2: byte layout, round trips, the frame checks and
+// every value and reserved-bit check behind the tag.
 
 #include "firmware/protocol/operator_input_packet.hpp"
 
@@ -11,6 +12,7 @@
 #include "firmware/math/fixed_math.hpp"
 #include "firmware/math/fixed_point.hpp"
 #include "firmware/protocol/status_packet.hpp"
+#include "hal/linux/sodium_hmac.hpp"
 #include "tests/protocol/test_packets.hpp"
 
 namespace teleop::protocol {
@@ -19,26 +21,33 @@ namespace {
 using Buffer = std::array<std::uint8_t, kOperatorInputBytes>;
 using testing::sample_input;
 
-Buffer encoded(const io::OperatorInput<double>& in) {
+const hal::SodiumHmac128& auth() {
+  static const auto key = testing::test_key();
+  static const hal::SodiumHmac128 a{std::span<const std::uint8_t, 32>(key)};
+  return a;
+}
+
+constexpr Header kHeader{0, 0x1122334455667788ULL, 7, 123456789ULL, 0x99AABBCCDDEEFF00ULL};
+
+template <class S>
+Buffer encoded(const io::OperatorInput<S>& in, Header h = kHeader) {
   Buffer b{};
-  const EncodeResult r = encode(in, std::span<std::uint8_t>(b));
+  const EncodeResult r = encode_operator_input(in, h, auth(), std::span<std::uint8_t>(b));
   EXPECT_EQ(r.status, ProtocolStatus::kOk);
   EXPECT_EQ(r.size, kOperatorInputBytes);
   return b;
 }
 
-/// Rewrites the CRC after a deliberate edit, so the edit reaches the value checks.
-void recrc(Buffer& b) {
-  put_crc(std::span<std::uint8_t>(b), b.size());
-}
-
-ProtocolStatus decode_status_of(std::span<const std::uint8_t> b) {
-  return decode_operator_input<double>(b).status;
+/// Frame, tag and payload as the guard checks them, without its session state.
+bool decode(const Buffer& b, io::OperatorInput<double>& out) {
+  const std::span<const std::uint8_t> s(b);
+  return check_frame(s, kOperatorInputMagic, kOperatorInputBytes) == ProtocolStatus::kOk &&
+         auth().verify(tagged_part(s), tag_part(s)) && decode_operator_payload(s, out);
 }
 
 void expect_same(const io::OperatorInput<double>& a, const io::OperatorInput<double>& b) {
-  EXPECT_EQ(a.sequence, b.sequence);
   EXPECT_EQ(a.device, b.device);
+  EXPECT_EQ(a.estop, b.estop);
   EXPECT_EQ(a.head.tracked, b.head.tracked);
   EXPECT_EQ(a.head.pose.position_m, b.head.pose.position_m);
   EXPECT_EQ(a.head.pose.orientation_wxyz, b.head.pose.orientation_wxyz);
@@ -58,54 +67,58 @@ void expect_same(const io::OperatorInput<double>& a, const io::OperatorInput<dou
 
 TEST(OperatorInputPacket, RoundTrip_Double) {
   const auto in = sample_input<double>();
+  io::OperatorInput<double> out;
+  ASSERT_TRUE(decode(encoded(in), out));
+  expect_same(in, out);
+}
+
+TEST(OperatorInputPacket, RoundTrip_EstopFlag) {
+  auto in = sample_input<double>();
+  in.estop = true;
   const Buffer b = encoded(in);
-  const auto r = decode_operator_input<double>(b);
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  expect_same(in, r.value);
+  EXPECT_EQ(b[kOffFlags], kFlagEstop);
+  io::OperatorInput<double> out;
+  ASSERT_TRUE(decode(b, out));
+  EXPECT_TRUE(out.estop);
 }
 
-TEST(OperatorInputPacket, RoundTrip_FloatToDouble) {
-  const auto in = sample_input<float>();
-  Buffer b{};
-  ASSERT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk);
-  const auto r = decode_operator_input<double>(b);
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  expect_same(sample_input<double>(), r.value);
-}
-
-TEST(OperatorInputPacket, RoundTrip_DefaultInput) {
-  const io::OperatorInput<double> in;
-  const auto r = decode_operator_input<double>(encoded(in));
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  expect_same(in, r.value);
+TEST(OperatorInputPacket, RoundTrip_FloatToDouble_AndDefault) {
+  io::OperatorInput<double> out;
+  ASSERT_TRUE(decode(encoded(sample_input<float>()), out));
+  expect_same(sample_input<double>(), out);
+  ASSERT_TRUE(decode(encoded(io::OperatorInput<double>{}), out));
+  expect_same(io::OperatorInput<double>{}, out);
 }
 
 TEST(OperatorInputPacket, Layout_HeaderAndFieldBytes) {
   const Buffer b = encoded(sample_input<double>());
-  // "TOPI", version 1, flags 0, length 144 LE, sequence 0xA1B2C3D4 LE.
-  const std::array<std::uint8_t, 12> kHeader{'T',  'O',  'P',  'I',  1,    0,
-                                             0x90, 0x00, 0xD4, 0xC3, 0xB2, 0xA1};
-  for (std::size_t i = 0; i < kHeader.size(); ++i) {
-    EXPECT_EQ(b[i], kHeader[i]) << i;
+  // "TOPI", version 2, flags 0, length 184 (0xB8) little-endian.
+  const std::array<std::uint8_t, 8> kFixed{'T', 'O', 'P', 'I', 2, 0, 0xB8, 0x00};
+  for (std::size_t i = 0; i < kFixed.size(); ++i) {
+    EXPECT_EQ(b[i], kFixed[i]) << i;
   }
-  EXPECT_EQ(b[12], 1);     // device kQuest3
-  EXPECT_EQ(b[13], 0x01);  // head tracked
-  // head px = 0.25f = 0x3E800000 at offset 16, little-endian.
-  EXPECT_EQ(b[16], 0x00);
-  EXPECT_EQ(b[17], 0x00);
-  EXPECT_EQ(b[18], 0x80);
-  EXPECT_EQ(b[19], 0x3E);
-  // left grip 1.0f = 0x3F800000 at 44 + 28.
-  EXPECT_EQ(get_u32(b, 72), 0x3F800000U);
-  // buttons: left tracked + pad pressed (0b101), right menu (0b010).
-  EXPECT_EQ(b[44 + 44], 0x05);
-  EXPECT_EQ(b[92 + 44], 0x02);
-  EXPECT_EQ(get_u32(b, 140), crc32(std::span<const std::uint8_t>(b).first(140)));
+  EXPECT_EQ(get_u64(b, 8), kHeader.session_id);
+  EXPECT_EQ(b[8], 0x88);  // little-endian
+  EXPECT_EQ(get_u64(b, 16), 7U);
+  EXPECT_EQ(get_u64(b, 24), kHeader.timestamp_ns);
+  EXPECT_EQ(get_u64(b, 32), kHeader.peer);
+  EXPECT_EQ(b[40], 1);     // device kQuest3
+  EXPECT_EQ(b[41], 0x01);  // head tracked
+  EXPECT_EQ(get_u32(b, 44), 0x3E800000U);       // head px = 0.25f
+  EXPECT_EQ(get_u32(b, 72 + 28), 0x3F800000U);  // left grip 1.0f
+  EXPECT_EQ(b[72 + 44], 0x05);   // left: tracked + pad pressed
+  EXPECT_EQ(b[120 + 44], 0x02);  // right: menu
+  std::array<std::uint8_t, 16> tag{};
+  auth().tag(std::span<const std::uint8_t>(b).first(168), tag);
+  for (std::size_t i = 0; i < 16; ++i) {
+    EXPECT_EQ(b[168 + i], tag[i]) << i;
+  }
 }
 
 TEST(OperatorInputPacket, Encode_TooShortBuffer) {
   std::array<std::uint8_t, kOperatorInputBytes - 1> small{};
-  const EncodeResult r = encode(sample_input<double>(), std::span<std::uint8_t>(small));
+  const EncodeResult r =
+      encode_operator_input(sample_input<double>(), kHeader, auth(), std::span<std::uint8_t>(small));
   EXPECT_EQ(r.status, ProtocolStatus::kTooShort);
   EXPECT_EQ(r.size, 0U);
 }
@@ -113,8 +126,10 @@ TEST(OperatorInputPacket, Encode_TooShortBuffer) {
 TEST(OperatorInputPacket, Encode_RejectsBadValues) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Buffer b{};
-  auto expect_bad = [&](io::OperatorInput<double> in, const char* what) {
-    EXPECT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kBadValue) << what;
+  auto expect_bad = [&](const io::OperatorInput<double>& in, const char* what) {
+    EXPECT_EQ(encode_operator_input(in, kHeader, auth(), std::span<std::uint8_t>(b)).status,
+              ProtocolStatus::kBadValue)
+        << what;
   };
   auto in = sample_input<double>();
   in.hands[0].grip = nan;
@@ -139,102 +154,110 @@ TEST(OperatorInputPacket, Encode_RejectsBadValues) {
   expect_bad(in, "unknown device");
 }
 
-TEST(OperatorInputPacket, Decode_TooShort) {
+TEST(OperatorInputPacket, Frame_TooShort_BadMagic_BadLength_BadVersion) {
   const Buffer b = encoded(sample_input<double>());
   const std::span<const std::uint8_t> all(b);
-  EXPECT_EQ(decode_status_of(all.first(0)), ProtocolStatus::kTooShort);
-  EXPECT_EQ(decode_status_of(all.first(15)), ProtocolStatus::kTooShort);
-  EXPECT_EQ(decode_status_of(all.first(16)), ProtocolStatus::kTooShort);
-  EXPECT_EQ(decode_status_of(all.first(143)), ProtocolStatus::kTooShort);
-}
-
-TEST(OperatorInputPacket, Decode_BadMagic_IncludingAStatusPacket) {
-  Buffer b = encoded(sample_input<double>());
-  b[3] = 'X';
-  EXPECT_EQ(decode_status_of(b), ProtocolStatus::kBadMagic);
-  std::array<std::uint8_t, kStatusBytes> s{};
-  ASSERT_EQ(encode(testing::sample_status<double>(), std::span<std::uint8_t>(s)).status,
-            ProtocolStatus::kOk);
-  EXPECT_EQ(decode_status_of(s), ProtocolStatus::kBadMagic);
-}
-
-TEST(OperatorInputPacket, Decode_BadVersion) {
-  Buffer b = encoded(sample_input<double>());
-  b[4] = 2;
-  recrc(b);
-  EXPECT_EQ(decode_status_of(b), ProtocolStatus::kBadVersion);
-}
-
-TEST(OperatorInputPacket, Decode_BadLength_FieldOrTrailingBytes) {
-  Buffer b = encoded(sample_input<double>());
-  b[6] = 0x91;
-  EXPECT_EQ(decode_status_of(b), ProtocolStatus::kBadLength);
+  auto frame = [](std::span<const std::uint8_t> s) {
+    return check_frame(s, kOperatorInputMagic, kOperatorInputBytes);
+  };
+  EXPECT_EQ(frame(all.first(0)), ProtocolStatus::kTooShort);
+  EXPECT_EQ(frame(all.first(55)), ProtocolStatus::kTooShort);
+  EXPECT_EQ(frame(all.first(56)), ProtocolStatus::kBadLength) << "length field says 184";
+  EXPECT_EQ(frame(all.first(183)), ProtocolStatus::kBadLength);
   std::array<std::uint8_t, kOperatorInputBytes + 1> longer{};
+  std::copy(b.begin(), b.end(), longer.begin());
+  EXPECT_EQ(frame(longer), ProtocolStatus::kBadLength) << "trailing byte";
+  Buffer c = b;
+  c[6] = 0xB9;
+  EXPECT_EQ(frame(c), ProtocolStatus::kBadLength) << "length field";
+  c = b;
+  c[3] = 'X';
+  EXPECT_EQ(frame(c), ProtocolStatus::kBadMagic);
+  std::array<std::uint8_t, kStatusBytes> s{};
+  ASSERT_EQ(encode_status(testing::sample_status<double>(), kHeader, auth(),
+                          std::span<std::uint8_t>(s))
+                .status,
+            ProtocolStatus::kOk);
+  EXPECT_EQ(frame(s), ProtocolStatus::kBadMagic) << "a status fed to the input side";
+  c = b;
+  c[4] = 1;
+  EXPECT_EQ(frame(c), ProtocolStatus::kBadVersion) << "a version-1 header";
+}
+
+TEST(OperatorInputPacket, AnyEditedByte_FailsTheTag) {
   const Buffer good = encoded(sample_input<double>());
   for (std::size_t i = 0; i < good.size(); ++i) {
-    longer[i] = good[i];
+    Buffer b = good;
+    b[i] = static_cast<std::uint8_t>(b[i] ^ 0x01U);
+    const std::span<const std::uint8_t> s(b);
+    EXPECT_FALSE(auth().verify(tagged_part(s), tag_part(s))) << i;
   }
-  EXPECT_EQ(decode_status_of(longer), ProtocolStatus::kBadLength);
 }
 
-TEST(OperatorInputPacket, Decode_BadCrc_PayloadOrTrailer) {
-  Buffer b = encoded(sample_input<double>());
-  b[50] = static_cast<std::uint8_t>(b[50] ^ 0x10U);
-  EXPECT_EQ(decode_status_of(b), ProtocolStatus::kBadCrc);
-  Buffer c = encoded(sample_input<double>());
-  c[143] = static_cast<std::uint8_t>(c[143] ^ 0x80U);
-  EXPECT_EQ(decode_status_of(c), ProtocolStatus::kBadCrc);
-}
-
-TEST(OperatorInputPacket, Decode_BadValue_EachCheck) {
+TEST(OperatorInputPacket, BadValue_EachCheckAndReservedBit) {
   auto expect_bad = [](auto edit, const char* what) {
     Buffer b = encoded(sample_input<double>());
     edit(b);
-    recrc(b);
-    const auto r = decode_operator_input<double>(b);
-    EXPECT_EQ(r.status, ProtocolStatus::kBadValue) << what;
-    EXPECT_EQ(r.value.sequence, 0U) << "no partial value on error: " << what;
+    testing::retag(std::span<std::uint8_t>(b), auth());
+    io::OperatorInput<double> out;
+    out.sequence = 77;
+    EXPECT_FALSE(decode(b, out)) << what;
+    EXPECT_EQ(out.sequence, 77U) << "out untouched: " << what;
+    EXPECT_EQ(out.device, io::InputDevice::kViveWand) << "out untouched: " << what;
   };
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  expect_bad([&](Buffer& b) { put_f32(b, 16, nan); }, "nan head position");
-  expect_bad([&](Buffer& b) { put_f32(b, 28, inf); }, "inf head quaternion");
-  expect_bad([&](Buffer& b) { put_f32(b, 44 + 28, 1.5F); }, "left grip 1.5");
-  expect_bad([&](Buffer& b) { put_f32(b, 92 + 32, -0.1F); }, "right trigger -0.1");
-  expect_bad([&](Buffer& b) { put_f32(b, 92 + 40, nan); }, "right pad y nan");
-  expect_bad([&](Buffer& b) { put_f32(b, 92 + 0, 101.0F); }, "right position 101 m");
-  expect_bad([](Buffer& b) { b[12] = 2; }, "device 2");
-  expect_bad([](Buffer& b) { b[13] = 0x02; }, "head flag bit 1");
-  expect_bad([](Buffer& b) { b[15] = 1; }, "reserved byte");
-  expect_bad([](Buffer& b) { b[5] = 1; }, "header flags");
-  expect_bad([](Buffer& b) { b[44 + 44] = 0x08; }, "left button bit 3");
-  expect_bad([](Buffer& b) { b[92 + 47] = 1; }, "right reserved byte");
+  expect_bad([&](Buffer& b) { put_f32(b, 44, nan); }, "nan head position");
+  expect_bad([&](Buffer& b) { put_f32(b, 56, inf); }, "inf head quaternion");
+  expect_bad([&](Buffer& b) { put_f32(b, 72 + 28, 1.5F); }, "left grip 1.5");
+  expect_bad([&](Buffer& b) { put_f32(b, 120 + 32, -0.1F); }, "right trigger -0.1");
+  expect_bad([&](Buffer& b) { put_f32(b, 120 + 40, nan); }, "right pad y nan");
+  expect_bad([&](Buffer& b) { put_f32(b, 120 + 0, 101.0F); }, "right position 101 m");
+  expect_bad([](Buffer& b) { b[40] = 2; }, "device 2");
+  for (std::uint8_t bit = 1; bit < 8; ++bit) {
+    expect_bad([bit](Buffer& b) { b[5] = static_cast<std::uint8_t>(1U << bit); },
+               "header flag bit 1..7");
+    expect_bad([bit](Buffer& b) { b[41] = static_cast<std::uint8_t>(1U << bit); },
+               "head flag bit 1..7");
+  }
+  expect_bad([](Buffer& b) { b[42] = 1; }, "reserved byte 42");
+  expect_bad([](Buffer& b) { b[43] = 0x80; }, "reserved byte 43");
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::size_t at = 72 + 48 * side;
+    for (std::uint8_t bit = 3; bit < 8; ++bit) {
+      expect_bad([=](Buffer& b) { b[at + 44] = static_cast<std::uint8_t>(1U << bit); },
+                 "button bit 3..7");
+    }
+    for (std::size_t r = 45; r < 48; ++r) {
+      expect_bad([=](Buffer& b) { b[at + r] = 1; }, "hand reserved byte");
+    }
+  }
 }
 
-TEST(OperatorInputPacket, Decode_NonUnitQuaternionPasses_ForTheCoreToFlag) {
+TEST(OperatorInputPacket, NonUnitQuaternionPasses_ForTheCoreToFlag) {
   auto in = sample_input<double>();
   in.head.pose.orientation_wxyz = {0.0, 0.0, 0.0, 0.0};
-  const auto r = decode_operator_input<double>(encoded(in));
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  EXPECT_EQ(r.value.head.pose.orientation_wxyz[0], 0.0);
+  io::OperatorInput<double> out;
+  ASSERT_TRUE(decode(encoded(in), out));
+  EXPECT_EQ(out.head.pose.orientation_wxyz[0], 0.0);
 }
 
-TEST(OperatorInputPacket, RoundTrip_FixedPoint) {
+TEST(OperatorInputPacket, RoundTrip_FixedPoint_SameBytes) {
   using Q = math::Q16_16;
   const auto in = sample_input<Q>();  // every sample value is a multiple of 2^-16
-  std::array<std::uint8_t, kOperatorInputBytes> b{};
-  ASSERT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk);
+  const Buffer b = encoded(in);
   EXPECT_EQ(b, encoded(sample_input<double>())) << "same bytes whatever the scalar";
-  const auto r = decode_operator_input<Q>(b);
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  EXPECT_EQ(r.value.head.pose.position_m, in.head.pose.position_m);
-  EXPECT_EQ(r.value.hands[1].pad, in.hands[1].pad);
-  EXPECT_EQ(r.value.hands[0].trigger, in.hands[0].trigger);
+  io::OperatorInput<Q> out;
+  const std::span<const std::uint8_t> s(b);
+  ASSERT_TRUE(decode_operator_payload(s, out));
+  EXPECT_EQ(out.head.pose.position_m, in.head.pose.position_m);
+  EXPECT_EQ(out.hands[1].pad, in.hands[1].pad);
+  EXPECT_EQ(out.hands[0].trigger, in.hands[0].trigger);
 }
 
 TEST(ProtocolStatus, Names) {
   EXPECT_STREQ(to_string(ProtocolStatus::kOk), "ok");
-  EXPECT_STREQ(to_string(ProtocolStatus::kBadCrc), "bad_crc");
+  EXPECT_STREQ(to_string(ProtocolStatus::kBadVersion), "bad_version");
   EXPECT_STREQ(to_string(ProtocolStatus::kBadValue), "bad_value");
 }
 

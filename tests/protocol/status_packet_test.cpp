@@ -1,4 +1,5 @@
-// The status packet: byte layout, round trips and every error path.
+// The status packet, version 2: byte layout, round trips and every value and reserved-bit
+// check behind the tag.
 
 #include "firmware/protocol/status_packet.hpp"
 
@@ -9,6 +10,7 @@
 #include <limits>
 
 #include "firmware/protocol/operator_input_packet.hpp"
+#include "hal/linux/sodium_hmac.hpp"
 #include "tests/protocol/test_packets.hpp"
 
 namespace teleop::protocol {
@@ -17,16 +19,26 @@ namespace {
 using Buffer = std::array<std::uint8_t, kStatusBytes>;
 using testing::sample_status;
 
+const hal::SodiumHmac128& auth() {
+  static const auto key = testing::test_key();
+  static const hal::SodiumHmac128 a{std::span<const std::uint8_t, 32>(key)};
+  return a;
+}
+
+constexpr Header kHeader{0, 0xFEDCBA9876543210ULL, 3, 5000ULL, 0x0123456789ABCDEFULL};
+
 Buffer encoded(const io::Status<double>& s) {
   Buffer b{};
-  const EncodeResult r = encode(s, std::span<std::uint8_t>(b));
+  const EncodeResult r = encode_status(s, kHeader, auth(), std::span<std::uint8_t>(b));
   EXPECT_EQ(r.status, ProtocolStatus::kOk);
   EXPECT_EQ(r.size, kStatusBytes);
   return b;
 }
 
-void recrc(Buffer& b) {
-  put_crc(std::span<std::uint8_t>(b), b.size());
+bool decode(const Buffer& b, io::Status<double>& out) {
+  const std::span<const std::uint8_t> s(b);
+  return check_frame(s, kStatusMagic, kStatusBytes) == ProtocolStatus::kOk &&
+         auth().verify(tagged_part(s), tag_part(s)) && decode_status_payload(s, out);
 }
 
 void expect_same(const io::Status<double>& a, const io::Status<double>& b) {
@@ -50,65 +62,82 @@ void expect_same(const io::Status<double>& a, const io::Status<double>& b) {
   EXPECT_EQ(a.remaining_s, b.remaining_s);
   EXPECT_EQ(a.limits_hit, b.limits_hit);
   EXPECT_EQ(a.input_flags, b.input_flags);
+  EXPECT_EQ(a.estop, b.estop);
+  EXPECT_EQ(a.guard_active, b.guard_active);
 }
 
 TEST(StatusPacket, RoundTrip_Double) {
   const auto s = sample_status<double>();
-  const auto r = decode_status<double>(encoded(s));
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  expect_same(s, r.value);
+  io::Status<double> out;
+  ASSERT_TRUE(decode(encoded(s), out));
+  expect_same(s, out);
 }
 
-TEST(StatusPacket, RoundTrip_FullMiniMapAndDefault) {
+TEST(StatusPacket, RoundTrip_FullMiniMap_Default_EveryEstopState) {
   auto s = sample_status<double>();
   s.minimap.count = io::kMiniMapPoints;
   for (std::size_t i = 0; i < io::kMiniMapPoints; ++i) {
     s.minimap.points_m[i] = {0.125 * static_cast<double>(i), -2.0};
   }
-  const auto r = decode_status<double>(encoded(s));
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  expect_same(s, r.value);
+  io::Status<double> out;
+  ASSERT_TRUE(decode(encoded(s), out));
+  expect_same(s, out);
   const io::Status<double> d;
-  const auto rd = decode_status<double>(encoded(d));
-  ASSERT_EQ(rd.status, ProtocolStatus::kOk);
-  expect_same(d, rd.value);
+  ASSERT_TRUE(decode(encoded(d), out));
+  expect_same(d, out);
+  for (const auto e :
+       {io::EstopState::kClear, io::EstopState::kLatched, io::EstopState::kReleased}) {
+    s.estop = e;
+    ASSERT_TRUE(decode(encoded(s), out));
+    EXPECT_EQ(out.estop, e);
+  }
 }
 
 TEST(StatusPacket, PointsPastCount_TravelAsZeros) {
   auto s = sample_status<double>();
   s.minimap.points_m[40] = {3.0, 4.0};  // not in use (count 5)
   const Buffer b = encoded(s);
-  EXPECT_EQ(get_u32(b, 56 + 8 * 40), 0U);
-  const auto r = decode_status<double>(b);
-  ASSERT_EQ(r.status, ProtocolStatus::kOk);
-  EXPECT_EQ(r.value.minimap.points_m[40][0], 0.0);
+  EXPECT_EQ(get_u32(b, 92 + 8 * 40), 0U);
+  io::Status<double> out;
+  ASSERT_TRUE(decode(b, out));
+  EXPECT_EQ(out.minimap.points_m[40][0], 0.0);
 }
 
 TEST(StatusPacket, Layout_HeaderAndFieldBytes) {
   const Buffer b = encoded(sample_status<double>());
   EXPECT_EQ(b[0], 'T');
   EXPECT_EQ(b[3], 'S');
+  EXPECT_EQ(b[4], 2);
+  EXPECT_EQ(b[5], 0);
   EXPECT_EQ(get_u16(b, 6), kStatusBytes);
-  EXPECT_EQ(get_u32(b, 8), 123456789U);
-  EXPECT_EQ(b[12], 0x05);  // left engaged + gripper closed
-  EXPECT_EQ(b[13], 2);     // left ik_status
-  EXPECT_EQ(b[20], 0x0A);  // right homing + extension warning
-  EXPECT_EQ(get_f32(b, 16), 0.625F);
-  EXPECT_EQ(get_f32(b, 36), 287.5F);
-  EXPECT_EQ(get_u32(b, 40), io::kLimitHeadPan | io::kLimitLeftArmExtension);
-  EXPECT_EQ(b[48], 0x03);  // damping + time limit
-  EXPECT_EQ(b[49], 2);     // red
-  EXPECT_EQ(get_u16(b, 50), 5U);
-  EXPECT_EQ(get_f32(b, 56 + 8 * 2), 1.0F);
+  EXPECT_EQ(get_u64(b, 8), kHeader.session_id);
+  EXPECT_EQ(get_u64(b, 16), 3U);
+  EXPECT_EQ(get_u64(b, 24), 5000U);
+  EXPECT_EQ(get_u64(b, 32), kHeader.peer);
+  EXPECT_EQ(get_u32(b, 40), 123456789U);  // tick
+  EXPECT_EQ(b[44], 0x05);                 // left engaged + gripper closed
+  EXPECT_EQ(b[45], 2);                    // left ik_status
+  EXPECT_EQ(b[52], 0x0A);                 // right homing + extension warning
+  EXPECT_EQ(get_f32(b, 48), 0.625F);
+  EXPECT_EQ(get_f32(b, 68), 287.5F);
+  EXPECT_EQ(get_u32(b, 72), io::kLimitHeadPan | io::kLimitLeftArmExtension);
+  EXPECT_EQ(b[80], 0x07);  // damping + time limit + guard active
+  EXPECT_EQ(b[81], 2);     // red
+  EXPECT_EQ(get_u16(b, 82), 5U);
+  EXPECT_EQ(b[84], 2);  // e-stop released
+  EXPECT_EQ(get_f32(b, 92 + 8 * 2), 1.0F);
 }
 
 TEST(StatusPacket, Encode_TooShortAndBadValues) {
   std::array<std::uint8_t, kStatusBytes - 1> small{};
-  EXPECT_EQ(encode(sample_status<double>(), std::span<std::uint8_t>(small)).status,
-            ProtocolStatus::kTooShort);
+  EXPECT_EQ(
+      encode_status(sample_status<double>(), kHeader, auth(), std::span<std::uint8_t>(small)).status,
+      ProtocolStatus::kTooShort);
   Buffer b{};
   auto expect_bad = [&](const io::Status<double>& s, const char* what) {
-    EXPECT_EQ(encode(s, std::span<std::uint8_t>(b)).status, ProtocolStatus::kBadValue) << what;
+    EXPECT_EQ(encode_status(s, kHeader, auth(), std::span<std::uint8_t>(b)).status,
+              ProtocolStatus::kBadValue)
+        << what;
   };
   auto s = sample_status<double>();
   s.minimap.count = io::kMiniMapPoints + 1;
@@ -128,51 +157,73 @@ TEST(StatusPacket, Encode_TooShortAndBadValues) {
   s = sample_status<double>();
   s.minimap.proximity = static_cast<io::Proximity>(4);
   expect_bad(s, "proximity");
+  s = sample_status<double>();
+  s.estop = static_cast<io::EstopState>(3);
+  expect_bad(s, "e-stop state");
 }
 
-TEST(StatusPacket, Decode_FrameErrors) {
+TEST(StatusPacket, FrameErrors) {
   const Buffer good = encoded(sample_status<double>());
+  auto frame = [](std::span<const std::uint8_t> s) {
+    return check_frame(s, kStatusMagic, kStatusBytes);
+  };
   const std::span<const std::uint8_t> all(good);
-  EXPECT_EQ(decode_status<double>(all.first(10)).status, ProtocolStatus::kTooShort);
-  EXPECT_EQ(decode_status<double>(all.first(kStatusBytes - 4)).status, ProtocolStatus::kTooShort);
+  EXPECT_EQ(frame(all.first(10)), ProtocolStatus::kTooShort);
+  EXPECT_EQ(frame(all.first(kStatusBytes - 4)), ProtocolStatus::kBadLength);
   Buffer b = good;
   b[0] = 'X';
-  EXPECT_EQ(decode_status<double>(b).status, ProtocolStatus::kBadMagic);
+  EXPECT_EQ(frame(b), ProtocolStatus::kBadMagic);
   b = good;
-  b[4] = 0;
-  EXPECT_EQ(decode_status<double>(b).status, ProtocolStatus::kBadVersion);
+  b[4] = 1;
+  EXPECT_EQ(frame(b), ProtocolStatus::kBadVersion);
   b = good;
   b[7] = 1;
-  EXPECT_EQ(decode_status<double>(b).status, ProtocolStatus::kBadLength);
-  b = good;
-  b[300] = static_cast<std::uint8_t>(b[300] ^ 1U);
-  EXPECT_EQ(decode_status<double>(b).status, ProtocolStatus::kBadCrc);
+  EXPECT_EQ(frame(b), ProtocolStatus::kBadLength);
   std::array<std::uint8_t, kOperatorInputBytes> in{};
-  ASSERT_EQ(encode(testing::sample_input<double>(), std::span<std::uint8_t>(in)).status,
+  ASSERT_EQ(encode_operator_input(testing::sample_input<double>(), kHeader, auth(),
+                                  std::span<std::uint8_t>(in))
+                .status,
             ProtocolStatus::kOk);
-  EXPECT_EQ(decode_status<double>(in).status, ProtocolStatus::kBadMagic);
+  EXPECT_EQ(frame(in), ProtocolStatus::kBadMagic);
 }
 
-TEST(StatusPacket, Decode_BadValue_EachCheck) {
+TEST(StatusPacket, BadValue_EachCheckAndReservedBit) {
   auto expect_bad = [](auto edit, const char* what) {
     Buffer b = encoded(sample_status<double>());
     edit(b);
-    recrc(b);
-    EXPECT_EQ(decode_status<double>(b).status, ProtocolStatus::kBadValue) << what;
+    testing::retag(std::span<std::uint8_t>(b), auth());
+    io::Status<double> out;
+    EXPECT_FALSE(decode(b, out)) << what;
+    EXPECT_EQ(out.tick, 0U) << "out untouched: " << what;
   };
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  expect_bad([](Buffer& b) { b[12] = 0x10; }, "arm flag bit 4");
-  expect_bad([](Buffer& b) { b[14] = 1; }, "arm reserved");
-  expect_bad([&](Buffer& b) { put_f32(b, 24, nan); }, "nan right extension");
-  expect_bad([&](Buffer& b) { put_f32(b, 28, 1e5F); }, "huge lift");
-  expect_bad([&](Buffer& b) { put_f32(b, 32, -0.5F); }, "fraction < 0");
-  expect_bad([&](Buffer& b) { put_f32(b, 36, -1.0F); }, "remaining < 0");
-  expect_bad([](Buffer& b) { b[48] = 0x04; }, "flag bit 2");
-  expect_bad([](Buffer& b) { b[49] = 4; }, "proximity 4");
-  expect_bad([](Buffer& b) { put_u16(b, 50, 73); }, "count 73");
-  expect_bad([&](Buffer& b) { put_f32(b, 52, nan); }, "nan min distance");
-  expect_bad([&](Buffer& b) { put_f32(b, 56 + 8, nan); }, "nan point in use");
-  expect_bad([&](Buffer& b) { put_f32(b, 56 + 8 * 60, 1.0F); }, "point past count not zero");
+  for (std::uint8_t bit = 0; bit < 8; ++bit) {
+    expect_bad([bit](Buffer& b) { b[5] = static_cast<std::uint8_t>(1U << bit); },
+               "header flags reserved");
+  }
+  for (std::uint8_t bit = 4; bit < 8; ++bit) {
+    expect_bad([bit](Buffer& b) { b[44] = static_cast<std::uint8_t>(1U << bit); },
+               "arm flag bit 4..7");
+  }
+  for (std::uint8_t bit = 3; bit < 8; ++bit) {
+    expect_bad([bit](Buffer& b) { b[80] = static_cast<std::uint8_t>(1U << bit); },
+               "status flag bit 3..7");
+  }
+  expect_bad([](Buffer& b) { b[46] = 1; }, "left arm reserved");
+  expect_bad([](Buffer& b) { b[55] = 1; }, "right arm reserved");
+  expect_bad([&](Buffer& b) { put_f32(b, 56, nan); }, "nan right extension");
+  expect_bad([&](Buffer& b) { put_f32(b, 60, 1e5F); }, "huge lift");
+  expect_bad([&](Buffer& b) { put_f32(b, 64, -0.5F); }, "fraction < 0");
+  expect_bad([&](Buffer& b) { put_f32(b, 68, -1.0F); }, "remaining < 0");
+  expect_bad([](Buffer& b) { b[81] = 4; }, "proximity 4");
+  expect_bad([](Buffer& b) { put_u16(b, 82, 73); }, "count 73");
+  expect_bad([](Buffer& b) { b[84] = 3; }, "e-stop 3");
+  for (std::size_t r = 85; r < 88; ++r) {
+    expect_bad([r](Buffer& b) { b[r] = 1; }, "reserved byte");
+  }
+  expect_bad([&](Buffer& b) { put_f32(b, 88, nan); }, "nan min distance");
+  expect_bad([&](Buffer& b) { put_f32(b, 92 + 8, nan); }, "nan point in use");
+  expect_bad([&](Buffer& b) { put_f32(b, 92 + 8 * 60, 1.0F); }, "point past count not zero");
 }
 
 }  // namespace

@@ -2,8 +2,14 @@
 // Sample messages shared by the protocol tests: every field set to a distinct value that a
 // binary32 holds exactly, so double round trips compare with ==.
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
 #include "firmware/io/operator_input.hpp"
 #include "firmware/io/status.hpp"
+#include "firmware/protocol/packet.hpp"
 
 namespace teleop::protocol::testing {
 
@@ -49,7 +55,25 @@ io::Status<S> sample_status() {
   s.remaining_s = S(287.5);
   s.limits_hit = io::kLimitHeadPan | io::kLimitLeftArmExtension;
   s.input_flags = io::kInputInvalidPads;
+  s.estop = io::EstopState::kReleased;
+  s.guard_active = true;
   return s;
+}
+
+/// The pre-shared key of the tests and of the example in docs/protocol.md: bytes 0..31.
+inline std::array<std::uint8_t, 32> test_key() {
+  std::array<std::uint8_t, 32> k{};
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    k[i] = static_cast<std::uint8_t>(i);
+  }
+  return k;
+}
+
+/// Rewrites the tag of a whole packet after a deliberate edit, so the edit reaches the
+/// checks behind the tag (as a key holder could do; a forger cannot).
+template <class A>
+void retag(std::span<std::uint8_t> packet, const A& auth) {
+  auth.tag(packet.first(packet.size() - kTagBytes), packet.last<kTagBytes>());
 }
 
 }  // namespace teleop::protocol::testing
