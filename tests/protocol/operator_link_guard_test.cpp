@@ -47,17 +47,19 @@ TEST(OperatorLinkGuard, EachCheck_ItsOwnCounter_OutUntouched) {
   GuardRig rig;
   ASSERT_EQ(rig.feed(rig.packet(kSessionA, 10, 0), 0), Verdict::kAccepted);
   ASSERT_EQ(rig.feed(rig.packet(kSessionB, 1, 0), 0), Verdict::kAccepted);  // A retired
-  const io::OperatorInput<double> before = rig.out();
   const Packet good = rig.packet(kSessionB, 20, 0);
 
   auto expect = [&](std::span<const std::uint8_t> d, Verdict v, std::uint32_t GuardCounters::*c,
                     const char* what, std::uint64_t rx_ns = 1 * kMs) {
     const std::uint32_t was = rig.guard().counters().*c;
     const std::uint32_t all = total(rig.guard().counters());
+    const std::uint32_t seq = rig.out().sequence;
     EXPECT_EQ(rig.feed(d, rx_ns), v) << what;
     EXPECT_EQ(rig.guard().counters().*c, was + 1) << what;
     EXPECT_EQ(total(rig.guard().counters()), all + 1) << what;
-    EXPECT_EQ(rig.out().sequence, before.sequence) << what;
+    if (v != Verdict::kAccepted) {
+      EXPECT_EQ(rig.out().sequence, seq) << "out untouched: " << what;
+    }
   };
   const std::span<const std::uint8_t> g(good);
   expect(g.first(55), Verdict::kTooShort, &GuardCounters::too_short, "too short");
