@@ -1,2 +1,3 @@
 teleop_add_test(test_hal_linux SOURCES
-  udp_operator_link_test.cpp)
+  udp_operator_link_test.cpp
+  sodium_hmac_test.cpp)
