@@ -1,5 +1,6 @@
 // Per-tick cost of the measures and of the link's packets: active_flags, one accumulator
-// add, encode and decode of both packets (double core).
+// add, and the authenticated packets of both directions (encode, the robot's guard, the
+// operator's status checks; double core, libsodium HMAC).
 
 #include <benchmark/benchmark.h>
 
@@ -9,7 +10,10 @@
 #include "firmware/control/activity.hpp"
 #include "firmware/measures/measures.hpp"
 #include "firmware/protocol/operator_input_packet.hpp"
+#include "firmware/protocol/operator_link_guard.hpp"
+#include "firmware/protocol/operator_sender.hpp"
 #include "firmware/protocol/status_packet.hpp"
+#include "hal/linux/sodium_hmac.hpp"
 
 namespace teleop {
 namespace {
@@ -41,50 +45,92 @@ void BM_MeasuresAdd(benchmark::State& st) {
 }
 BENCHMARK(BM_MeasuresAdd);
 
+const hal::SodiumHmac128& bench_auth() {
+  static const std::array<std::uint8_t, 32> key{};
+  static const hal::SodiumHmac128 a{std::span<const std::uint8_t, 32>(key)};
+  return a;
+}
+constexpr std::uint64_t kNonce = 0x1234ULL;
+constexpr std::uint64_t kSession = 0x5678ULL;
+
 void BM_EncodeOperatorInput(benchmark::State& st) {
+  protocol::OperatorSender<double, hal::SodiumHmac128> sender(bench_auth(), kSession);
   io::OperatorInput<double> in;
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
+  std::uint64_t now = 0;
   for (auto _ : st) {
-    ++in.sequence;
-    benchmark::DoNotOptimize(protocol::encode(in, std::span<std::uint8_t>(b)));
+    benchmark::DoNotOptimize(sender.encode(in, now += 2'000'000, std::span<std::uint8_t>(b)));
     benchmark::ClobberMemory();
   }
 }
 BENCHMARK(BM_EncodeOperatorInput);
 
-void BM_DecodeOperatorInput(benchmark::State& st) {
+// Encode and the guard's full accept path (frame, tag, window, freshness, values).
+void BM_OperatorInputEncodeAndGuard(benchmark::State& st) {
+  protocol::OperatorLinkGuard<double, hal::SodiumHmac128> guard(bench_auth(), kNonce,
+                                                                protocol::GuardConfig{});
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
-  (void)protocol::encode(io::OperatorInput<double>{}, std::span<std::uint8_t>(b));
+  io::OperatorInput<double> in;
+  io::OperatorInput<double> out;
+  std::uint64_t counter = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(b);
-    benchmark::DoNotOptimize(protocol::decode_operator_input<double>(b));
+    ++counter;
+    const protocol::Header h{0, kSession, counter, counter * 2'000'000, kNonce};
+    (void)protocol::encode_operator_input(in, h, bench_auth(), std::span<std::uint8_t>(b));
+    guard.begin_tick();
+    benchmark::DoNotOptimize(guard.check(b, counter * 2'000'000, out));
   }
 }
-BENCHMARK(BM_DecodeOperatorInput);
+BENCHMARK(BM_OperatorInputEncodeAndGuard);
+
+// A forged packet: what each datagram of a flood costs the robot (one HMAC).
+void BM_GuardRejectForged(benchmark::State& st) {
+  protocol::OperatorLinkGuard<double, hal::SodiumHmac128> guard(bench_auth(), kNonce,
+                                                                protocol::GuardConfig{});
+  std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
+  (void)protocol::encode_operator_input(io::OperatorInput<double>{},
+                                        protocol::Header{0, kSession, 1, 0, kNonce},
+                                        bench_auth(), std::span<std::uint8_t>(b));
+  b[protocol::kOperatorInputBytes - 1] ^= 1U;
+  io::OperatorInput<double> out;
+  for (auto _ : st) {
+    guard.begin_tick();
+    benchmark::DoNotOptimize(guard.check(b, 0, out));
+  }
+}
+BENCHMARK(BM_GuardRejectForged);
 
 void BM_EncodeStatus(benchmark::State& st) {
   io::Status<double> s;
   s.minimap.count = io::kMiniMapPoints;
   std::array<std::uint8_t, protocol::kStatusBytes> b{};
+  std::uint64_t counter = 0;
   for (auto _ : st) {
     ++s.tick;
-    benchmark::DoNotOptimize(protocol::encode(s, std::span<std::uint8_t>(b)));
+    const protocol::Header h{0, kNonce, ++counter, counter * 2'000'000, kSession};
+    benchmark::DoNotOptimize(
+        protocol::encode_status(s, h, bench_auth(), std::span<std::uint8_t>(b)));
     benchmark::ClobberMemory();
   }
 }
 BENCHMARK(BM_EncodeStatus);
 
-void BM_DecodeStatus(benchmark::State& st) {
+// Encode a status and the operator's full accept path on it.
+void BM_StatusEncodeAndAccept(benchmark::State& st) {
+  protocol::OperatorSender<double, hal::SodiumHmac128> sender(bench_auth(), kSession);
   io::Status<double> s;
   s.minimap.count = io::kMiniMapPoints;
+  io::Status<double> out;
   std::array<std::uint8_t, protocol::kStatusBytes> b{};
-  (void)protocol::encode(s, std::span<std::uint8_t>(b));
+  std::uint64_t counter = 0;
   for (auto _ : st) {
-    benchmark::DoNotOptimize(b);
-    benchmark::DoNotOptimize(protocol::decode_status<double>(b));
+    ++counter;
+    const protocol::Header h{0, kNonce, counter, counter * 2'000'000, kSession};
+    (void)protocol::encode_status(s, h, bench_auth(), std::span<std::uint8_t>(b));
+    benchmark::DoNotOptimize(sender.accept_status(b, counter * 2'000'000, out));
   }
 }
-BENCHMARK(BM_DecodeStatus);
+BENCHMARK(BM_StatusEncodeAndAccept);
 
 }  // namespace
 }  // namespace teleop
