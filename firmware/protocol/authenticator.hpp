@@ -15,12 +15,14 @@ namespace teleop::protocol {
 ///  - verify(msg, tag): true when `tag` is msg's tag, compared in constant time (the time
 ///    must not tell a forger how many leading bytes were right).
 template <class A>
-concept MessageAuthenticator =
-    requires(const A& a, std::span<const std::uint8_t> msg, std::span<std::uint8_t, 16> out,
-             std::span<const std::uint8_t, 16> tag) {
-      requires A::kTagBytes == std::size_t{16};
-      { a.tag(msg, out) } noexcept -> std::same_as<void>;
-      { a.verify(msg, tag) } noexcept -> std::same_as<bool>;
-    };
+concept MessageAuthenticator = requires(const A& a, std::span<const std::uint8_t> msg,
+                                        std::span<std::uint8_t, 16> out,
+                                        std::span<const std::uint8_t, 16> tag) {
+  requires A::kTagBytes == std::size_t{16};
+  { a.tag(msg, out) }
+  noexcept->std::same_as<void>;
+  { a.verify(msg, tag) }
+  noexcept->std::same_as<bool>;
+};
 
 }  // namespace teleop::protocol

@@ -9,20 +9,20 @@ namespace teleop::protocol {
 
 /// The outcome of OperatorLinkGuard::check, in the order the checks run.
 enum class Verdict : std::uint8_t {
-  kAccepted = 0,           ///< every check passed: the newest input
-  kTooShort = 1,           ///< 1. fewer bytes than a header and a tag
-  kBadMagic = 2,           ///< 1. not an operator packet
-  kBadLength = 3,          ///< 1. length field differs from the datagram or layout size
-  kBadVersion = 4,         ///< 2. not version 2
-  kRateLimited = 5,        ///< 3. this tick's tag-check budget is spent: dropped unverified
-  kBadTag = 6,             ///< 4. the tag is wrong: forged or corrupted
-  kUnbound = 7,            ///< 5. authentic, but bound to another robot nonce (or none yet)
-  kOldSession = 8,         ///< 6. a retired operator session
-  kSessionTableFull = 9,   ///< 6. a new session while the nonce rotation is overdue
-  kReplayed = 10,          ///< 6. counter seen already or older than the window
-  kLate = 11,              ///< 6. counter not seen but older than the newest: reordered
-  kStale = 12,             ///< 7. older than max_age by the freshness estimate
-  kBadValue = 13,          ///< 8. a field out of range, NaN, or a reserved bit set
+  kAccepted = 0,          ///< every check passed: the newest input
+  kTooShort = 1,          ///< 1. fewer bytes than a header and a tag
+  kBadMagic = 2,          ///< 1. not an operator packet
+  kBadLength = 3,         ///< 1. length field differs from the datagram or layout size
+  kBadVersion = 4,        ///< 2. not version 2
+  kRateLimited = 5,       ///< 3. this tick's tag-check budget is spent: dropped unverified
+  kBadTag = 6,            ///< 4. the tag is wrong: forged or corrupted
+  kUnbound = 7,           ///< 5. authentic, but bound to another robot nonce (or none yet)
+  kOldSession = 8,        ///< 6. a retired operator session
+  kSessionTableFull = 9,  ///< 6. a new session while the nonce rotation is overdue
+  kReplayed = 10,         ///< 6. counter seen already or older than the window
+  kLate = 11,             ///< 6. counter not seen but older than the newest: reordered
+  kStale = 12,            ///< 7. older than max_age by the freshness estimate
+  kBadValue = 13,         ///< 8. a field out of range, NaN, or a reserved bit set
 };
 
 /// A short name for logs ("accepted", "bad_tag", ...).

@@ -148,8 +148,7 @@ EncodeResult encode_operator_input(const io::OperatorInput<S>& in, Header h, con
 /// reserved byte or bit that is not zero, an unknown device or a value out of range. Does
 /// not look at the tag or the header's session fields. `out.sequence` is left as is.
 template <class S>
-bool decode_operator_payload(std::span<const std::uint8_t> in,
-                             io::OperatorInput<S>& out) noexcept {
+bool decode_operator_payload(std::span<const std::uint8_t> in, io::OperatorInput<S>& out) noexcept {
   using namespace detail;
   const std::uint8_t flags = get_u8(in, kOffFlags);
   const std::uint8_t device = get_u8(in, kOffDevice);

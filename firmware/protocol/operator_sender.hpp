@@ -49,8 +49,8 @@ inline constexpr std::size_t kStatusVerdictCount = 13;
 /// A short name for logs.
 constexpr const char* to_string(StatusVerdict v) noexcept {
   constexpr std::array<const char*, kStatusVerdictCount> kNames = {
-      "accepted",    "rebound", "too_short", "bad_magic", "bad_length", "bad_version", "bad_tag",
-      "wrong_peer", "old_session", "replayed", "late", "stale", "bad_value"};
+      "accepted",   "rebound",     "too_short", "bad_magic", "bad_length", "bad_version", "bad_tag",
+      "wrong_peer", "old_session", "replayed",  "late",      "stale",      "bad_value"};
   const auto i = static_cast<std::size_t>(v);
   return i < kNames.size() ? kNames[i] : "unknown";
 }

@@ -36,7 +36,8 @@ class SodiumHmac128 {
   bool ok() const noexcept { return ok_; }
 
   /// The first 16 bytes of HMAC-SHA-256(key, msg); all zeros when !ok().
-  void tag(std::span<const std::uint8_t> msg, std::span<std::uint8_t, kTagBytes> out) const noexcept {
+  void tag(std::span<const std::uint8_t> msg,
+           std::span<std::uint8_t, kTagBytes> out) const noexcept {
     std::array<std::uint8_t, crypto_auth_hmacsha256_BYTES> full{};
     if (ok_) {
       mac(msg, full);

@@ -48,10 +48,10 @@ enum class LinkStatus : std::uint8_t {
 
 /// Where the link listens and its rate limits.
 struct UdpLinkConfig {
-  const char* bind_address = "0.0.0.0";        ///< dotted IPv4 to listen on
-  std::uint16_t bind_port = 0;                 ///< 0: an ephemeral port (see local_port())
-  std::uint32_t max_datagrams_per_poll = 256;  ///< bound on one poll's receive work
-  std::uint64_t status_period_ns = 20'000'000;         ///< least time between statuses [ns]
+  const char* bind_address = "0.0.0.0";                 ///< dotted IPv4 to listen on
+  std::uint16_t bind_port = 0;                          ///< 0: an ephemeral port (see local_port())
+  std::uint32_t max_datagrams_per_poll = 256;           ///< bound on one poll's receive work
+  std::uint64_t status_period_ns = 20'000'000;          ///< least time between statuses [ns]
   std::uint64_t unbound_reply_period_ns = 100'000'000;  ///< least time between answers [ns]
   protocol::GuardConfig guard{};
 };
@@ -205,7 +205,8 @@ class UdpOperatorLink {
     if (fd_ < 0 || !guard_) {
       return LinkStatus::kNotOpen;
     }
-    if (has_unbound_ && due(now_ns, last_unbound_ns_, has_replied_, config_.unbound_reply_period_ns)) {
+    if (has_unbound_ &&
+        due(now_ns, last_unbound_ns_, has_replied_, config_.unbound_reply_period_ns)) {
       has_unbound_ = false;
       if (send_one(s, now_ns, unbound_session_, unbound_to_) == LinkStatus::kOk) {
         ++counters_.unbound_replies;

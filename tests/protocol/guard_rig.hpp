@@ -26,7 +26,8 @@ inline constexpr std::uint64_t kClockOffset = 987'654'321'000ULL;
 class GuardRig {
  public:
   explicit GuardRig(const GuardConfig& cfg = {})
-      : key_(test_key()), auth_(std::span<const std::uint8_t, 32>(key_)),
+      : key_(test_key()),
+        auth_(std::span<const std::uint8_t, 32>(key_)),
         guard_(auth_, kRobotNonce, cfg) {}
 
   const hal::SodiumHmac128& auth() const { return auth_; }

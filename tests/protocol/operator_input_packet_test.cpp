@@ -102,12 +102,12 @@ TEST(OperatorInputPacket, Layout_HeaderAndFieldBytes) {
   EXPECT_EQ(get_u64(b, 16), 7U);
   EXPECT_EQ(get_u64(b, 24), kHeader.timestamp_ns);
   EXPECT_EQ(get_u64(b, 32), kHeader.peer);
-  EXPECT_EQ(b[40], 1);     // device kQuest3
-  EXPECT_EQ(b[41], 0x01);  // head tracked
+  EXPECT_EQ(b[40], 1);                          // device kQuest3
+  EXPECT_EQ(b[41], 0x01);                       // head tracked
   EXPECT_EQ(get_u32(b, 44), 0x3E800000U);       // head px = 0.25f
   EXPECT_EQ(get_u32(b, 72 + 28), 0x3F800000U);  // left grip 1.0f
-  EXPECT_EQ(b[72 + 44], 0x05);   // left: tracked + pad pressed
-  EXPECT_EQ(b[120 + 44], 0x02);  // right: menu
+  EXPECT_EQ(b[72 + 44], 0x05);                  // left: tracked + pad pressed
+  EXPECT_EQ(b[120 + 44], 0x02);                 // right: menu
   std::array<std::uint8_t, 16> tag{};
   auth().tag(std::span<const std::uint8_t>(b).first(168), tag);
   for (std::size_t i = 0; i < 16; ++i) {
@@ -117,8 +117,8 @@ TEST(OperatorInputPacket, Layout_HeaderAndFieldBytes) {
 
 TEST(OperatorInputPacket, Encode_TooShortBuffer) {
   std::array<std::uint8_t, kOperatorInputBytes - 1> small{};
-  const EncodeResult r =
-      encode_operator_input(sample_input<double>(), kHeader, auth(), std::span<std::uint8_t>(small));
+  const EncodeResult r = encode_operator_input(sample_input<double>(), kHeader, auth(),
+                                               std::span<std::uint8_t>(small));
   EXPECT_EQ(r.status, ProtocolStatus::kTooShort);
   EXPECT_EQ(r.size, 0U);
 }
@@ -174,10 +174,10 @@ TEST(OperatorInputPacket, Frame_TooShort_BadMagic_BadLength_BadVersion) {
   c[3] = 'X';
   EXPECT_EQ(frame(c), ProtocolStatus::kBadMagic);
   std::array<std::uint8_t, kStatusBytes> s{};
-  ASSERT_EQ(encode_status(testing::sample_status<double>(), kHeader, auth(),
-                          std::span<std::uint8_t>(s))
-                .status,
-            ProtocolStatus::kOk);
+  ASSERT_EQ(
+      encode_status(testing::sample_status<double>(), kHeader, auth(), std::span<std::uint8_t>(s))
+          .status,
+      ProtocolStatus::kOk);
   EXPECT_EQ(frame(s), ProtocolStatus::kBadMagic) << "a status fed to the input side";
   c = b;
   c[4] = 1;

@@ -23,9 +23,9 @@ using testing::Packet;
 
 /// Sums every verdict counter: each check must add exactly one.
 std::uint32_t total(const GuardCounters& c) {
-  return c.accepted + c.too_short + c.bad_magic + c.bad_length + c.bad_version +
-         c.rate_limited + c.bad_tag + c.unbound + c.old_session + c.session_table_full +
-         c.replayed + c.late + c.stale + c.bad_value;
+  return c.accepted + c.too_short + c.bad_magic + c.bad_length + c.bad_version + c.rate_limited +
+         c.bad_tag + c.unbound + c.old_session + c.session_table_full + c.replayed + c.late +
+         c.stale + c.bad_value;
 }
 
 TEST(OperatorLinkGuard, FirstBoundSession_Accepted_OutHoldsTheInput) {
@@ -73,8 +73,8 @@ TEST(OperatorLinkGuard, EachCheck_ItsOwnCounter_OutUntouched) {
   expect(GuardRig::forged(good), Verdict::kBadTag, &GuardCounters::bad_tag, "tag");
   expect(rig.packet(kSessionB, 21, 0, 0), Verdict::kUnbound, &GuardCounters::unbound,
          "peer 0: nonce not learned yet");
-  expect(rig.packet(kSessionB, 21, 0, kRobotNonce + 1), Verdict::kUnbound,
-         &GuardCounters::unbound, "another robot nonce");
+  expect(rig.packet(kSessionB, 21, 0, kRobotNonce + 1), Verdict::kUnbound, &GuardCounters::unbound,
+         "another robot nonce");
   expect(rig.packet(kSessionA, 11, 0), Verdict::kOldSession, &GuardCounters::old_session,
          "retired session");
   expect(rig.packet(kSessionB, 1, 0), Verdict::kReplayed, &GuardCounters::replayed, "replay");
@@ -185,8 +185,7 @@ TEST(OperatorLinkGuard, NewSession_ReplacesCurrent_OldOneRetiredForGood) {
       << "a restarted operator starts again at 1";
   EXPECT_EQ(rig.guard().session(), kSessionB);
   EXPECT_EQ(rig.feed(rig.packet(kSessionA, 501, 12 * kMs), 12 * kMs), Verdict::kOldSession);
-  EXPECT_EQ(rig.feed(rig.packet(kSessionA, 1'000'000, 12 * kMs), 12 * kMs),
-            Verdict::kOldSession);
+  EXPECT_EQ(rig.feed(rig.packet(kSessionA, 1'000'000, 12 * kMs), 12 * kMs), Verdict::kOldSession);
   EXPECT_EQ(rig.guard().counters().sessions_started, 2U);
   EXPECT_EQ(rig.guard().retired_count(), 1U);
 }

@@ -120,8 +120,7 @@ TEST(ProtocolDoc, ExamplePacketAndTag_MatchTheCode) {
   std::copy(key.begin(), key.end(), k.begin());
   const hal::SodiumHmac128 auth{std::span<const std::uint8_t, 32>(k)};
   std::array<std::uint8_t, kOperatorInputBytes> b{};
-  ASSERT_EQ(encode_operator_input(example_input(), kExampleHeader, auth,
-                                  std::span<std::uint8_t>(b))
+  ASSERT_EQ(encode_operator_input(example_input(), kExampleHeader, auth, std::span<std::uint8_t>(b))
                 .status,
             ProtocolStatus::kOk);
   const std::vector<std::uint8_t> packet = dump(doc, "packet");

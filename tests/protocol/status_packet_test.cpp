@@ -130,9 +130,9 @@ TEST(StatusPacket, Layout_HeaderAndFieldBytes) {
 
 TEST(StatusPacket, Encode_TooShortAndBadValues) {
   std::array<std::uint8_t, kStatusBytes - 1> small{};
-  EXPECT_EQ(
-      encode_status(sample_status<double>(), kHeader, auth(), std::span<std::uint8_t>(small)).status,
-      ProtocolStatus::kTooShort);
+  EXPECT_EQ(encode_status(sample_status<double>(), kHeader, auth(), std::span<std::uint8_t>(small))
+                .status,
+            ProtocolStatus::kTooShort);
   Buffer b{};
   auto expect_bad = [&](const io::Status<double>& s, const char* what) {
     EXPECT_EQ(encode_status(s, kHeader, auth(), std::span<std::uint8_t>(b)).status,

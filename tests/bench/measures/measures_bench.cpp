@@ -89,8 +89,8 @@ void BM_GuardRejectForged(benchmark::State& st) {
                                                                 protocol::GuardConfig{});
   std::array<std::uint8_t, protocol::kOperatorInputBytes> b{};
   (void)protocol::encode_operator_input(io::OperatorInput<double>{},
-                                        protocol::Header{0, kSession, 1, 0, kNonce},
-                                        bench_auth(), std::span<std::uint8_t>(b));
+                                        protocol::Header{0, kSession, 1, 0, kNonce}, bench_auth(),
+                                        std::span<std::uint8_t>(b));
   b[protocol::kOperatorInputBytes - 1] ^= 1U;
   io::OperatorInput<double> out;
   for (auto _ : st) {
