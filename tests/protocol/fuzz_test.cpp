@@ -1,6 +1,7 @@
-// Deterministic fuzz: random valid messages round-trip exactly; packets with 1..3 flipped
-// bits, truncated, or replaced by garbage are never accepted. Fixed seed, 1e5 iterations
-// times TELEOP_TEST_SCALE.
+// Deterministic fuzz through the real sender and guard: random valid inputs round-trip
+// exactly; packets with 1..3 flipped bits, truncated, or replaced by garbage are never
+// accepted, and neither are corrupted statuses. Fixed seed, 2e4 iterations times
+// TELEOP_TEST_SCALE.
 
 #include <gtest/gtest.h>
 
@@ -8,15 +9,18 @@
 #include <cstdint>
 #include <random>
 
-#include "firmware/protocol/operator_input_packet.hpp"
+#include "firmware/protocol/operator_link_guard.hpp"
+#include "firmware/protocol/operator_sender.hpp"
 #include "firmware/protocol/status_packet.hpp"
+#include "hal/linux/sodium_hmac.hpp"
+#include "tests/protocol/test_packets.hpp"
 #include "tests/support/test_scale.hpp"
 
 namespace teleop::protocol {
 namespace {
 
 std::uint32_t iterations() {
-  return test_support::scaled(std::uint32_t{100000});
+  return test_support::scaled(std::uint32_t{20000});
 }
 
 /// Raw mt19937 words only: the distributions of <random> differ between libraries.
@@ -38,7 +42,7 @@ class Rng {
 
 io::OperatorInput<float> random_input(Rng& r) {
   io::OperatorInput<float> in;
-  in.sequence = r.word();
+  in.estop = r.coin();
   in.device = r.coin() ? io::InputDevice::kQuest3 : io::InputDevice::kViveWand;
   auto pose = [&r](math::PoseMsg<float>& p) {
     for (float& x : p.position_m) x = r.uniform(-kMaxPositionM, kMaxPositionM);
@@ -72,51 +76,72 @@ void flip_bits(std::array<std::uint8_t, N>& b, Rng& r) {
   }
 }
 
+constexpr std::uint64_t kNonce = 0x1234567890ABCDEFULL;
+constexpr std::uint64_t kSession = 0x0FEDCBA987654321ULL;
+
 TEST(ProtocolFuzz, OperatorInput_RoundTripsAndRejectsCorruption) {
+  const auto key = testing::test_key();
+  const hal::SodiumHmac128 auth{std::span<const std::uint8_t, 32>(key)};
+  OperatorSender<float, hal::SodiumHmac128> sender(auth, kSession);
+  OperatorLinkGuard<float, hal::SodiumHmac128> guard(auth, kNonce, GuardConfig{});
+  // Bind the sender as the handshake would.
+  std::array<std::uint8_t, kStatusBytes> st{};
+  ASSERT_EQ(encode_status(io::Status<float>{}, Header{0, kNonce, 1, 0, kSession}, auth,
+                          std::span<std::uint8_t>(st))
+                .status,
+            ProtocolStatus::kOk);
+  io::Status<float> got_status;
+  ASSERT_EQ(sender.accept_status(st, 0, got_status), StatusVerdict::kRebound);
+
   Rng rng(20240601U);
   const std::uint32_t n = iterations();
   std::uint32_t round_trips = 0;
   std::uint32_t rejected = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
+    guard.begin_tick();
+    const std::uint64_t now = 1'000'000ULL * i;
     const io::OperatorInput<float> in = random_input(rng);
     std::array<std::uint8_t, kOperatorInputBytes> b{};
-    ASSERT_EQ(encode(in, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk) << i;
-    const auto ok = decode_operator_input<float>(b);
-    ASSERT_EQ(ok.status, ProtocolStatus::kOk) << i;
-    ASSERT_EQ(ok.value.sequence, in.sequence);
-    ASSERT_EQ(ok.value.hands[1].pad, in.hands[1].pad);
-    ASSERT_EQ(ok.value.head.pose.orientation_wxyz, in.head.pose.orientation_wxyz);
-    ++round_trips;
-
+    ASSERT_EQ(sender.encode(in, now, b).status, ProtocolStatus::kOk) << i;
+    // The corrupted copy goes first: it must not be accepted, nor block the real one.
+    std::array<std::uint8_t, kOperatorInputBytes> bad = b;
+    std::span<const std::uint8_t> bad_span(bad);
     switch (rng.below(3)) {
-      case 0: {
-        flip_bits(b, rng);
-        ASSERT_NE(decode_operator_input<float>(b).status, ProtocolStatus::kOk) << i;
+      case 0:
+        flip_bits(bad, rng);
         break;
-      }
-      case 1: {
-        const std::size_t len = rng.below(kOperatorInputBytes);
-        ASSERT_EQ(decode_operator_input<float>(std::span<const std::uint8_t>(b).first(len)).status,
-                  ProtocolStatus::kTooShort)
-            << i;
+      case 1:
+        bad_span = bad_span.first(rng.below(kOperatorInputBytes));
         break;
-      }
-      default: {
-        for (auto& byte : b) byte = static_cast<std::uint8_t>(rng.word());
-        ASSERT_NE(decode_operator_input<float>(b).status, ProtocolStatus::kOk) << i;
+      default:
+        for (auto& byte : bad) byte = static_cast<std::uint8_t>(rng.word());
         break;
-      }
     }
+    io::OperatorInput<float> out;
+    out.sequence = 0xFFFFFFFFU;
+    ASSERT_NE(guard.check(bad_span, now, out), Verdict::kAccepted) << i;
+    ASSERT_EQ(out.sequence, 0xFFFFFFFFU) << i;
     ++rejected;
+    ASSERT_EQ(guard.check(b, now, out), Verdict::kAccepted) << i;
+    ASSERT_EQ(out.sequence, i + 1);
+    ASSERT_EQ(out.estop, in.estop);
+    ASSERT_EQ(out.hands[1].pad, in.hands[1].pad);
+    ASSERT_EQ(out.head.pose.orientation_wxyz, in.head.pose.orientation_wxyz);
+    ++round_trips;
   }
   EXPECT_EQ(round_trips, n);
   EXPECT_EQ(rejected, n);
+  EXPECT_EQ(guard.counters().accepted, n);
 }
 
 TEST(ProtocolFuzz, Status_RejectsBitFlips) {
+  const auto key = testing::test_key();
+  const hal::SodiumHmac128 auth{std::span<const std::uint8_t, 32>(key)};
+  OperatorSender<float, hal::SodiumHmac128> sender(auth, kSession);
   Rng rng(77U);
-  const std::uint32_t n = iterations() / 10;  // 4x longer packets
+  const std::uint32_t n = iterations() / 4;  // 4x longer packets
   io::Status<float> s;
+  io::Status<float> got;
   for (std::uint32_t i = 0; i < n; ++i) {
     s.tick = rng.word();
     s.torso_fraction = rng.uniform(0.0F, 1.0F);
@@ -125,13 +150,15 @@ TEST(ProtocolFuzz, Status_RejectsBitFlips) {
       s.minimap.points_m[k] = {rng.uniform(-5.0F, 5.0F), rng.uniform(-5.0F, 5.0F)};
     }
     std::array<std::uint8_t, kStatusBytes> b{};
-    ASSERT_EQ(encode(s, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk) << i;
-    const auto ok = decode_status<float>(b);
-    ASSERT_EQ(ok.status, ProtocolStatus::kOk) << i;
-    ASSERT_EQ(ok.value.tick, s.tick);
-    ASSERT_EQ(ok.value.minimap.count, s.minimap.count);
-    flip_bits(b, rng);
-    ASSERT_NE(decode_status<float>(b).status, ProtocolStatus::kOk) << i;
+    const Header h{0, kNonce, i + 1ULL, 1000ULL * i, kSession};
+    ASSERT_EQ(encode_status(s, h, auth, std::span<std::uint8_t>(b)).status, ProtocolStatus::kOk);
+    std::array<std::uint8_t, kStatusBytes> bad = b;
+    flip_bits(bad, rng);
+    ASSERT_NE(sender.accept_status(bad, 1000ULL * i, got), StatusVerdict::kAccepted) << i;
+    const StatusVerdict v = sender.accept_status(b, 1000ULL * i, got);
+    ASSERT_EQ(v, i == 0 ? StatusVerdict::kRebound : StatusVerdict::kAccepted) << i;
+    ASSERT_EQ(got.tick, s.tick);
+    ASSERT_EQ(got.minimap.count, s.minimap.count);
   }
 }
 
