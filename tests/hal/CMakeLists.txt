@@ -1,2 +1,11 @@
 teleop_add_test(test_hal_linux SOURCES
-  udp_operator_link_test.cpp)
+  udp_operator_link_test.cpp
+  key_file_test.cpp)
+
+# tools/keygen end to end, its key read back by the loader the robot runs.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_executable(key_file_check key_file_check.cpp)
+target_link_libraries(key_file_check PRIVATE teleop_hal)
+add_test(NAME Keygen.KeyIsLoadableOwnerOnlyAndNeverOverwritten
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/keygen_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/keygen $<TARGET_FILE:key_file_check>)
