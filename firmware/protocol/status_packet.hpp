@@ -144,9 +144,11 @@ DecodeResult<io::Status<S>> decode_status(std::span<const std::uint8_t> in) noex
          magnitude_ok(get_f32(in, at + 4));
   }
   for (std::size_t i = 0; ok && i < io::kMiniMapPoints; ++i) {
-    const float x = get_f32(in, kOffPoints + 8 * i);
-    const float y = get_f32(in, kOffPoints + 8 * i + 4);
-    ok = i < count ? magnitude_ok(x) && magnitude_ok(y) : x == 0.0F && y == 0.0F;
+    const std::size_t at = kOffPoints + 8 * i;
+    // Unused points must be the bytes encode() writes: all zero bits (-0.0 == 0.0F would
+    // pass a float comparison, and two datagrams would then mean one status).
+    ok = i < count ? magnitude_ok(get_f32(in, at)) && magnitude_ok(get_f32(in, at + 4))
+                   : get_u32(in, at) == 0 && get_u32(in, at + 4) == 0;
   }
   if (!ok) {
     r.status = ProtocolStatus::kBadValue;

@@ -173,6 +173,8 @@ TEST(StatusPacket, Decode_BadValue_EachCheck) {
   expect_bad([&](Buffer& b) { put_f32(b, 52, nan); }, "nan min distance");
   expect_bad([&](Buffer& b) { put_f32(b, 56 + 8, nan); }, "nan point in use");
   expect_bad([&](Buffer& b) { put_f32(b, 56 + 8 * 60, 1.0F); }, "point past count not zero");
+  // -0.0 == 0.0, but encode() writes +0.0: accepting it would let two datagrams mean one status.
+  expect_bad([&](Buffer& b) { put_f32(b, 56 + 8 * 60, -0.0F); }, "point past count -0.0");
 }
 
 }  // namespace
