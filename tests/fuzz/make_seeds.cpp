@@ -45,7 +45,7 @@ std::string csv(const std::vector<std::string>& order,
                 const std::vector<std::array<double, 3>>& rows) {
   std::string s;
   for (std::size_t i = 0; i < order.size(); ++i) {
-    s.append(i ? "," : "").append(order[i]);
+    s.append(i != 0 ? "," : "").append(order[i]);
   }
   s.append("\n");
   for (const auto& r : rows) {
@@ -57,7 +57,7 @@ std::string csv(const std::vector<std::string>& order,
       v = c == "head_py" ? 1.6 : v;
       std::array<char, 32> num{};
       std::snprintf(num.data(), num.size(), "%g", v);
-      s.append(i ? "," : "").append(num.data());
+      s.append(i != 0 ? "," : "").append(num.data());
     }
     s.append("\n");
   }

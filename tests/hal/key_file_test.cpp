@@ -40,7 +40,7 @@ class KeyFileTest : public ::testing::Test {
 
   /// Writes `content` to a new file in the directory with `mode`; returns its path.
   std::string write(const std::string& name, const std::string& content, mode_t mode = 0600) {
-    const std::string path = (dir_ / name).string();
+    std::string path = (dir_ / name).string();
     {
       std::ofstream f(path, std::ios::binary);
       f << content;
@@ -179,11 +179,11 @@ TEST_F(KeyFileTest, AllZero_WhenEveryDigitIsZero) {
 
 TEST(KeyFileMessages, OneDistinctLinePerStatus) {
   std::array<std::string, 8> seen;
-  for (std::uint8_t s = 0; s < seen.size(); ++s) {
+  for (std::size_t s = 0; s < seen.size(); ++s) {
     seen[s] = to_message(static_cast<KeyFileStatus>(s));
     EXPECT_EQ(seen[s].find('\n'), std::string::npos);
     EXPECT_NE(seen[s], "unknown key file status");
-    for (std::uint8_t t = 0; t < s; ++t) EXPECT_NE(seen[s], seen[t]);
+    for (std::size_t t = 0; t < s; ++t) EXPECT_NE(seen[s], seen[t]);
   }
   EXPECT_NE(std::string(to_message(KeyFormatError::kShort)).find("short"), std::string::npos);
   EXPECT_NE(std::string(to_message(KeyFormatError::kLong)).find("long"), std::string::npos);
