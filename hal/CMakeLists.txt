@@ -2,10 +2,12 @@ add_library(teleop_hal INTERFACE)
 target_link_libraries(teleop_hal INTERFACE teleop_firmware)
 
 # libsodium: the operator link's HMAC-SHA-256 and random nonces (hal/linux/sodium_hmac.hpp,
-# random.hpp). Native Linux builds only: cross builds have no target libsodium, and the
-# firmware itself has no crypto code (protocol::MessageAuthenticator is supplied).
-if(NOT CMAKE_CROSSCOMPILING)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET GLOBAL libsodium)
-  target_link_libraries(teleop_hal INTERFACE PkgConfig::SODIUM)
+# random.hpp). Linux builds only (the aarch64 one finds Debian's libsodium-dev:arm64 through
+# the toolchain's multiarch paths); the firmware itself has no crypto code
+# (protocol::MessageAuthenticator is supplied by the platform).
+if(NOT TELEOP_BARE_METAL)
+  find_library(SODIUM_LIBRARY sodium REQUIRED)
+  find_path(SODIUM_INCLUDE_DIR sodium.h REQUIRED)
+  target_include_directories(teleop_hal SYSTEM INTERFACE ${SODIUM_INCLUDE_DIR})
+  target_link_libraries(teleop_hal INTERFACE ${SODIUM_LIBRARY})
 endif()

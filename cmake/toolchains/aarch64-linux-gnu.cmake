@@ -9,7 +9,10 @@ set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
 
 # Libraries and binaries come from the target sysroot only; Eigen is header-only and
 # architecture-independent, so its host headers are the target's too (hint below).
-set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
+# Debian's multiarch packages (libsodium-dev:arm64, libbox2d-dev:arm64 for teleop_onboard)
+# install into /usr/lib/aarch64-linux-gnu, found through CMAKE_LIBRARY_ARCHITECTURE.
+set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu /usr)
+set(CMAKE_LIBRARY_ARCHITECTURE aarch64-linux-gnu)
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)

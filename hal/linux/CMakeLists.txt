@@ -8,7 +8,7 @@ add_library(teleop_onboard_lib STATIC
   send/send_options.cpp
   send/send_app.cpp
 )
-target_link_libraries(teleop_onboard_lib PUBLIC teleop_host_sim_world teleop_hal_linux)
+target_link_libraries(teleop_onboard_lib PUBLIC teleop_host_sim_world teleop_hal)
 if(TARGET teleop_host_sim)
   # The pictures of a host_sim run, where cairo is there (not in the aarch64 build).
   target_link_libraries(teleop_onboard_lib PUBLIC teleop_host_sim)

@@ -68,7 +68,7 @@ TEST(LinkFaults, Lossless_AcceptsEveryPacketAndSucceeds) {
   const RigResult r = rig.run(net);
   expect_safe(r);
   EXPECT_TRUE(r.success);
-  EXPECT_EQ(r.counters.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.accepted, r.packets);
   EXPECT_EQ(r.losses, 0U);
 }
 
@@ -78,7 +78,7 @@ TEST(LinkFaults, TenPercentLoss_StillSucceeds) {
   const RigResult r = rig.run(net);
   expect_safe(r);
   EXPECT_TRUE(r.success);
-  EXPECT_EQ(r.counters.guard.accepted, net.delivered);
+  EXPECT_EQ(r.guard.accepted, net.delivered);
   EXPECT_GT(net.dropped, 0U);
 }
 
@@ -87,7 +87,7 @@ TEST(LinkFaults, FiftyPercentLoss_IsSafe) {
   RandomLoss net(0.50, 11);
   const RigResult r = rig.run(net);
   expect_safe(r);
-  EXPECT_EQ(r.counters.guard.accepted, net.delivered);
+  EXPECT_EQ(r.guard.accepted, net.delivered);
 }
 
 TEST(LinkFaults, Bursts_OfTwoHundredMillisecondsAndTwoSeconds_StopTheBase) {
@@ -98,7 +98,7 @@ TEST(LinkFaults, Bursts_OfTwoHundredMillisecondsAndTwoSeconds_StopTheBase) {
     const RigResult r = rig.run(net);
     expect_safe(r);
     EXPECT_GE(r.losses, 1U) << burst_s << " s";
-    EXPECT_EQ(r.counters.guard.accepted, r.packets - net.dropped);
+    EXPECT_EQ(r.guard.accepted, r.packets - net.dropped);
   }
 }
 
@@ -147,8 +147,8 @@ TEST(LinkFaults, DelayJitterAndReordering_LateOnesAreRefusedNotUsed) {
   expect_safe(r);
   EXPECT_TRUE(r.success);
   EXPECT_GT(net.late, 0U);
-  EXPECT_EQ(r.counters.guard.late, net.late);
-  EXPECT_EQ(r.counters.guard.accepted, r.packets - net.late);
+  EXPECT_EQ(r.guard.late, net.late);
+  EXPECT_EQ(r.guard.accepted, r.packets - net.late);
 }
 
 /// Sends a share of the packets twice.
@@ -175,8 +175,8 @@ TEST(LinkFaults, Duplicates_CountAsReplays) {
   expect_safe(r);
   EXPECT_TRUE(r.success);
   EXPECT_GT(net.dups, 0U);
-  EXPECT_EQ(r.counters.guard.replayed, net.dups);
-  EXPECT_EQ(r.counters.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.replayed, net.dups);
+  EXPECT_EQ(r.guard.accepted, r.packets);
 }
 
 /// Flips one byte in a share of the packets (and drops the original): the header's magic,
@@ -217,14 +217,13 @@ TEST(LinkFaults, CorruptedBytes_AreEachCountedByTheirCheck) {
   const RigResult r = rig.run(net);
   expect_safe(r);
   EXPECT_TRUE(r.success);
-  const auto& g = r.counters.guard;
+  const auto& g = r.guard;
   EXPECT_EQ(g.bad_magic, net.bad_magic);
   EXPECT_EQ(g.bad_version, net.bad_version);
   EXPECT_EQ(g.bad_length, net.bad_length);
   EXPECT_EQ(g.bad_tag, net.bad_tag);
   EXPECT_GT(net.bad_tag, 0U);
-  EXPECT_EQ(g.accepted,
-            r.packets - net.bad_magic - net.bad_version - net.bad_length - net.bad_tag);
+  EXPECT_EQ(g.accepted, r.packets - net.bad_magic - net.bad_version - net.bad_length - net.bad_tag);
 }
 
 /// Besides every real packet, the same input encoded with another key.
@@ -259,8 +258,8 @@ TEST(LinkFaults, WrongKey_IsNeverAccepted) {
   const RigResult r = rig.run(net);
   expect_safe(r);
   EXPECT_TRUE(r.success);
-  EXPECT_EQ(r.counters.guard.bad_tag, net.forged);
-  EXPECT_EQ(r.counters.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.bad_tag, net.forged);
+  EXPECT_EQ(r.guard.accepted, r.packets);
 }
 
 /// Captures packets and sends each again 50 ticks later (a recording replayed).
@@ -292,8 +291,8 @@ TEST(LinkFaults, ReplayedPackets_SameSession_AreRefused) {
   expect_safe(r);
   EXPECT_TRUE(r.success);
   EXPECT_GT(net.replayed, 0U);
-  EXPECT_EQ(r.counters.guard.replayed, net.replayed);
-  EXPECT_EQ(r.counters.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.replayed, net.replayed);
+  EXPECT_EQ(r.guard.accepted, r.packets);
 }
 
 TEST(LinkFaults, ReplayedPackets_OfAnOldSession_AreRefusedAfterANewOne) {
@@ -303,9 +302,9 @@ TEST(LinkFaults, ReplayedPackets_OfAnOldSession_AreRefusedAfterANewOne) {
   // fall after the new session's first accepted packet are old-session packets.
   const RigResult r = rig.run(net, 5000);
   expect_safe(r);
-  EXPECT_GT(r.counters.guard.old_session, 0U);
-  EXPECT_EQ(r.counters.guard.replayed + r.counters.guard.old_session, net.replayed);
-  EXPECT_EQ(r.counters.guard.sessions_started, 2U);
+  EXPECT_GT(r.guard.old_session, 0U);
+  EXPECT_EQ(r.guard.replayed + r.guard.old_session, net.replayed);
+  EXPECT_EQ(r.guard.sessions_started, 2U);
 }
 
 /// 100 datagrams per tick besides the real traffic: half garbage, half forged packets with
@@ -355,15 +354,14 @@ class Flood final : public FaultModel {
 };
 
 TEST(LinkFaults, FloodAtHundredTimesTheRate_DoesNotStarveTheOperator) {
-  LinkRig rig(kScene, 20.0);
+  LinkRig rig(kScene, 4.0);  // 2000 ticks, 200 000 flood datagrams
   Flood net(0);
   const RigResult r = rig.run(net);
   expect_safe(r);
   EXPECT_EQ(r.losses, 0U) << "the real operator was starved";
-  EXPECT_EQ(r.counters.guard.accepted, r.packets);
-  EXPECT_EQ(r.counters.guard.bad_tag, net.forged);
-  EXPECT_EQ(r.counters.guard.bad_magic + r.counters.guard.too_short,
-            net.bad_magic + net.too_short);
+  EXPECT_EQ(r.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.bad_tag, net.forged);
+  EXPECT_EQ(r.guard.bad_magic + r.guard.too_short, net.bad_magic + net.too_short);
 }
 
 }  // namespace

@@ -67,11 +67,12 @@ struct RigResult {
   std::uint64_t ticks = 0;
   std::uint64_t packets = 0;  ///< operator packets encoded (new samples)
   bool success = false;
-  std::uint64_t out_of_limits = 0;  ///< ticks with a measured value outside the robot's limits
-  std::uint64_t late_stops = 0;     ///< link losses not flagged by the watchdog time + 1 tick
+  std::uint64_t out_of_limits = 0;     ///< ticks with a measured value outside the robot's limits
+  std::uint64_t late_stops = 0;        ///< link losses not flagged by the watchdog time + 1 tick
   std::uint64_t base_not_stopped = 0;  ///< losses after which the base did not come to rest
   std::uint64_t losses = 0;            ///< gaps longer than the watchdog time
-  typename Link::Counters counters{};
+  protocol::GuardCounters guard{};
+  hal::LinkCounters link{};
 };
 
 class LinkRig {
@@ -100,9 +101,9 @@ class LinkRig {
     loop_ = std::make_unique<OnboardLoop<Link>>(*link_, *robot_, *timer_);
     sender_ = std::make_unique<Sender>(auth_, kSession);
     op_ = std::make_unique<host_sim::ScriptedOperator>(scene_.plan(),
-                                                        host_sim::Strategy::kSequential, seed);
-    timeout_ticks_ = static_cast<std::uint64_t>(
-        std::lround(so.params.input_timeout_s / robot_->period_s()));
+                                                       host_sim::Strategy::kSequential, seed);
+    timeout_ticks_ =
+        static_cast<std::uint64_t>(std::lround(so.params.input_timeout_s / robot_->period_s()));
   }
 
   static constexpr std::uint64_t kRobotNonce = 0x0123456789ABCDEFULL;
@@ -133,8 +134,7 @@ class LinkRig {
     std::array<std::uint8_t, 1500> rx{};
     io::Status<double> st;
     for (long n = peer_.receive(rx); n >= 0; n = peer_.receive(rx)) {
-      (void)sender_->accept_status({rx.data(), static_cast<std::size_t>(n)}, timer_->now_ns(),
-                                   st);
+      (void)sender_->accept_status({rx.data(), static_cast<std::size_t>(n)}, timer_->now_ns(), st);
     }
   }
 
@@ -179,7 +179,7 @@ class LinkRig {
       ++r.ticks;
 
       // The watchdog's guarantee, measured from the last authenticated packet.
-      const std::uint32_t accepted = link_->counters().guard.accepted;
+      const std::uint32_t accepted = link_->guard_counters().accepted;
       if (accepted != accepted_before) {
         accepted_before = accepted;
         last_accepted_tick = k;
@@ -191,24 +191,24 @@ class LinkRig {
         ++r.losses;
         in_loss = true;
         loss_started = k;
-        r.late_stops += lost ? 0 : 1;
+        r.late_stops += lost ? 0U : 1U;
       }
       const io::BaseState<double> b = s.plant().state().base;
-      const double stop_ticks =
-          std::max(spec.base.max_vx_mps, spec.base.max_vy_mps) / spec.base.max_accel_mps2 /
-              robot_->period_s() +
-          2.0;
+      const double stop_ticks = std::max(spec.base.max_vx_mps, spec.base.max_vy_mps) /
+                                    spec.base.max_accel_mps2 / robot_->period_s() +
+                                2.0;
       if (in_loss && k == loss_started + static_cast<std::uint64_t>(stop_ticks) &&
           (std::fabs(b.vx_mps) > 1e-6 || std::fabs(b.vy_mps) > 1e-6)) {
         ++r.base_not_stopped;
       }
-      r.out_of_limits += within_limits(spec, s.plant().state()) ? 0 : 1;
+      r.out_of_limits += within_limits(spec, s.plant().state()) ? 0U : 1U;
       if (!running) {
         break;
       }
     }
     r.success = sim().success();
-    r.counters = link_->counters();
+    r.guard = link_->guard_counters();
+    r.link = link_->counters();
     return r;
   }
 

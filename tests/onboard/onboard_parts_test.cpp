@@ -26,9 +26,10 @@ TEST(OnboardCli, Defaults_NeedOnlyTheKey) {
 
 TEST(OnboardCli, EveryOption_IsRead) {
   const OnboardParse p = parse_onboard_cli(
-      {"--key", "k", "--robot", "sim", "--scene", "laundry", "--profile", "g1", "--params", "p",
-       "--param", "a=1", "--param", "b=2", "--listen", "127.0.0.1:0", "--clock", "sim",
-       "--realtime", "--seconds", "12.5", "--seed", "7", "--out", "o", "--sim-timeout", "0.5"});
+      {"--key",    "k",           "--robot", "sim",     "--scene",       "laundry",   "--profile",
+       "g1",       "--params",    "p",       "--param", "a=1",           "--param",   "b=2",
+       "--listen", "127.0.0.1:0", "--clock", "sim",     "--realtime",    "--seconds", "12.5",
+       "--seed",   "7",           "--out",   "o",       "--sim-timeout", "0.5"});
   ASSERT_TRUE(p.ok()) << p.error;
   const OnboardOptions& o = p.options;
   EXPECT_EQ(o.scene, "laundry");
@@ -69,13 +70,13 @@ TEST(OnboardCli, BadArguments_AreOneLineErrors) {
 
 TEST(SendCli, BadArguments_AreOneLineErrors) {
   const std::array<std::vector<std::string>, 8> bad{{
-      {"x.csv"},                                      // no key
-      {"--key", "k"},                                 // no CSV
-      {"--key", "k", "a.csv", "b.csv"},               // two CSVs
-      {"--key", "k", "--loss", "1", "a.csv"},         // certain loss
-      {"--key", "k", "--rate", "0", "a.csv"},         // no progress
-      {"--key", "k", "--jitter", "-1", "a.csv"},      // negative delay
-      {"--key", "k", "--to", "127.0.0.1:0", "a.csv"}, // no port to send to
+      {"x.csv"},                                       // no key
+      {"--key", "k"},                                  // no CSV
+      {"--key", "k", "a.csv", "b.csv"},                // two CSVs
+      {"--key", "k", "--loss", "1", "a.csv"},          // certain loss
+      {"--key", "k", "--rate", "0", "a.csv"},          // no progress
+      {"--key", "k", "--jitter", "-1", "a.csv"},       // negative delay
+      {"--key", "k", "--to", "127.0.0.1:0", "a.csv"},  // no port to send to
       {"--key", "k", "--clock", "sim", "--loss", "0.1", "a.csv"},
   }};
   for (const auto& args : bad) {

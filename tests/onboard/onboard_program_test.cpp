@@ -31,7 +31,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("onboard_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d =
+      fs::temp_directory_path() / ("onboard_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -47,9 +48,8 @@ std::string read_file(const fs::path& p) {
 /// A key file as tools/keygen writes it: 64 hex digits, mode 0600.
 std::string write_key(const fs::path& dir, mode_t mode = 0600, const std::string& hex = {}) {
   const fs::path p = dir / "link.key";
-  std::ofstream(p) << (hex.empty() ? std::string(
-                                         "000102030405060708090a0b0c0d0e0f"
-                                         "101112131415161718191a1b1c1d1e1f")
+  std::ofstream(p) << (hex.empty() ? std::string("000102030405060708090a0b0c0d0e0f"
+                                                 "101112131415161718191a1b1c1d1e1f")
                                    : hex)
                    << "\n";
   ::chmod(p.c_str(), mode);
@@ -77,9 +77,11 @@ class Recorder final : public host_sim::Operator {
   const std::string& text() const { return text_; }
 
  private:
+  // A headset's values are binary32, and so is the wire: the recording holds them as such,
+  // so that host_sim reading it and the robot receiving it see the same numbers.
   void num(double v) {
     char b[40];
-    std::snprintf(b, sizeof b, ",%.17g", v);
+    std::snprintf(b, sizeof b, ",%.9g", static_cast<double>(static_cast<float>(v)));
     text_.append(b);
   }
   void row(double t, const io::OperatorInput<double>& in) {
@@ -127,13 +129,16 @@ std::string comparable(std::string json) {
     const std::size_t at = json.find(key);
     if (at != std::string::npos) {
       const std::size_t end = json.find("\n  }", at);
-      json.erase(at, end + 4 - at + (json[end + 4] == ',' ? 1 : 0));
+      // The member, its closing brace and the separator before it.
+      const std::size_t sep = json.rfind(',', at);
+      json.erase(sep, end + 4 - sep);
     }
   }
   std::istringstream in(json);
   std::string out, line;
   while (std::getline(in, line)) {
-    if (line.find("\"operator\"") == std::string::npos && line.find("\"op\"") == std::string::npos) {
+    if (line.find("\"operator\"") == std::string::npos &&
+        line.find("\"op\"") == std::string::npos) {
       out.append(line).append("\n");
     }
   }
@@ -236,8 +241,8 @@ TEST(OnboardProgram, RealTime_TenSeconds_MeasuresJitterAndLatency) {
 TEST(OnboardProgram, Sigint_StopsAndWritesTheOutputs) {
   const fs::path dir = fresh_dir("sigint");
   const std::string key = write_key(dir);
-  ChildProcess onboard({TELEOP_ONBOARD_EXE, "--key", key, "--listen", "127.0.0.1:0",
-                        "--seconds", "600", "--out", (dir / "onboard").string()});
+  ChildProcess onboard({TELEOP_ONBOARD_EXE, "--key", key, "--listen", "127.0.0.1:0", "--seconds",
+                        "600", "--out", (dir / "onboard").string()});
   ASSERT_TRUE(onboard.started());
   ASSERT_FALSE(port_of(onboard.read_line(30000)).empty());
   onboard.signal(SIGINT);
@@ -260,7 +265,8 @@ TEST(OnboardProgram, BadKeys_StopBeforeTheSocketOpens) {
   const std::string short_key = write_key(dir, 0600, "00112233");
   std::ostringstream out3, err3;
   EXPECT_EQ(run_onboard({"--key", short_key}, out3, err3), 2);
-  EXPECT_EQ(std::count(err3.str().begin(), err3.str().end(), '\n'), 1) << err3.str();
+  const std::string e3 = err3.str();
+  EXPECT_EQ(std::count(e3.begin(), e3.end(), '\n'), 1) << e3;
 }
 
 TEST(OnboardProgram, Send_WithoutARobot_FailsWithOneLine) {

@@ -11,8 +11,8 @@ namespace teleop::onboard {
 
 class LatencyStats {
  public:
-  static constexpr std::size_t kBins = 20000;           ///< 1 µs each
-  static constexpr std::uint64_t kBinNs = 1000;         ///< [ns]
+  static constexpr std::size_t kBins = 20000;                ///< 1 µs each
+  static constexpr std::uint64_t kBinNs = 1000;              ///< [ns]
   static constexpr std::uint64_t kRangeNs = kBins * kBinNs;  ///< beyond: the overflow bin
 
   /// Adds one duration [ns].

@@ -23,7 +23,9 @@ namespace {
 // Set by the signal handler only; the loop reads it once per tick.
 volatile std::sig_atomic_t g_signal = 0;
 
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 /// Installs the SIGINT/SIGTERM handlers for the run and restores the previous ones after.
 class SignalScope {
@@ -90,6 +92,14 @@ std::string loop_summary(const LoopReport& r) {
 
 }  // namespace
 
+std::string key_problem(const hal::KeyFileResult& key) {
+  std::string m = hal::to_message(key.status);
+  if (key.status == hal::KeyFileStatus::kBadFormat) {
+    m.append(" (").append(hal::to_message(key.format)).append(")");
+  }
+  return m;
+}
+
 int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const OnboardParse parsed = parse_onboard_cli(args);
   if (!parsed.ok()) {
@@ -103,7 +113,7 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   }
   const hal::KeyFileResult key = hal::load_key_file(o.key_file.c_str());
   if (!key.ok()) {
-    err << "teleop_onboard: " << o.key_file << ": " << hal::key_file_message(key) << "\n";
+    err << "teleop_onboard: " << o.key_file << ": " << key_problem(key) << "\n";
     return 2;
   }
   host_sim::CliOptions po;
@@ -139,24 +149,22 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   // The link object holds fixed buffers; it is made once, before the first tick.
   const auto link = std::make_unique<Link>();
   if (link->open(lc, auth, hal::random_u64()) != hal::LinkStatus::kOk) {
-    err << "teleop_onboard: cannot listen on " << o.listen_address << ":" << o.listen_port
-        << "\n";
+    err << "teleop_onboard: cannot listen on " << o.listen_address << ":" << o.listen_port << "\n";
     return 1;
   }
   if (o.realtime) {
     const RealtimeResult rt = enable_realtime(80);
     err << rt.warnings;
   }
-  const auto period_ns =
-      static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
+  const auto period_ns = static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
   TickTimer timer(o.clock, period_ns);
   const auto loop = std::make_unique<OnboardLoop<Link>>(*link, *robot, timer);
-  out << "teleop_onboard: listening on " << o.listen_address << ":" << link->local_port()
-      << " (" << (o.clock == ClockMode::kSim ? "sim" : "wall") << " clock, "
+  const SignalScope signals;  // before the first line: a test may signal right after it
+  out << "teleop_onboard: listening on " << o.listen_address << ":" << link->local_port() << " ("
+      << (o.clock == ClockMode::kSim ? "sim" : "wall") << " clock, "
       << static_cast<int>(1.0 / robot->period_s() + 0.5) << " Hz)\n"
       << std::flush;
 
-  const SignalScope signals;
   const auto grace_ticks = static_cast<std::uint64_t>(kStopGraceS / robot->period_s());
   std::uint64_t stop_tick = 0;
   std::string ended = "time cap";
@@ -203,11 +211,11 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
 
   const LoopReport& rep = loop->report();
   std::string extra = loop_json(rep);
-  extra.append(",\n").append(link_json(link->counters()));
+  extra.append(",\n").append(link_json(link->counters(), link->guard_counters()));
   const std::string written = robot->finish(extra);
-  out << "teleop_onboard: ended by " << ended << "\n" << loop_summary(rep)
-      << link_summary(link->counters()) << "  outputs        " << o.out_dir
-      << "/{log.csv,measures.json,topdown.png,gui.png}\n";
+  out << "teleop_onboard: ended by " << ended << "\n"
+      << loop_summary(rep) << link_summary(link->counters(), link->guard_counters())
+      << "  outputs        " << o.out_dir << "/{log.csv,measures.json,topdown.png,gui.png}\n";
   if (!written.empty()) {
     err << "teleop_onboard: " << written << "\n";
     return 1;

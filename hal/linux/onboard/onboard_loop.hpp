@@ -40,9 +40,14 @@ class OnboardLoop {
   void request_stop() noexcept { stop_ = true; }
   bool stop_requested() const noexcept { return stop_; }
 
-  /// Drains the link at the clock's time, without running the core (the handshake before
-  /// the operator is bound, and the sim clock's per-datagram pacing).
-  std::uint32_t poll() noexcept { return link_.poll_input(timer_.now_ns()); }
+  /// Drains the link at the clock's time and answers what it must (an unbound operator
+  /// learns the robot's nonce from that answer), without running the core: the handshake
+  /// before the operator is bound on the sim clock.
+  std::uint32_t poll() noexcept {
+    const std::uint32_t n = link_.poll_input(timer_.now_ns());
+    (void)link_.send_status(robot_.status(), timer_.now_ns());
+    return n;
+  }
 
   /// One tick after the timer's wait (`late_ns`: how late it woke). Returns false when the
   /// robot side ended the run.

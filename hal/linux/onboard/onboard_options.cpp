@@ -120,8 +120,7 @@ OnboardParse parse_onboard_cli(const std::vector<std::string>& args) {
     } else if (a == "--out") {
       o.out_dir = v;
     } else if (a == "--sim-timeout") {
-      if (!parse_number(v, o.sim_timeout_s) || o.sim_timeout_s <= 0.0 ||
-          o.sim_timeout_s > 3600.0) {
+      if (!parse_number(v, o.sim_timeout_s) || o.sim_timeout_s <= 0.0 || o.sim_timeout_s > 3600.0) {
         return fail("--sim-timeout wants a number of seconds in (0, 3600], got '" + v + "'");
       }
     } else {

@@ -12,18 +12,18 @@ namespace teleop::onboard {
 
 struct OnboardOptions {
   bool help = false;
-  std::string key_file;                   ///< --key FILE (required)
-  std::string robot = "sim";              ///< --robot: the robot side (sim)
-  std::string scene;                      ///< --scene NAME for --robot sim (empty: default)
-  std::string profile = "tiago";          ///< --profile
-  std::string params_file;                ///< --params FILE
-  std::vector<std::string> param_sets;    ///< --param NAME=VALUE, in order
+  std::string key_file;                    ///< --key FILE (required)
+  std::string robot = "sim";               ///< --robot: the robot side (sim)
+  std::string scene;                       ///< --scene NAME for --robot sim (empty: default)
+  std::string profile = "tiago";           ///< --profile
+  std::string params_file;                 ///< --params FILE
+  std::vector<std::string> param_sets;     ///< --param NAME=VALUE, in order
   std::string listen_address = "0.0.0.0";  ///< --listen ADDR:PORT
   std::uint16_t listen_port = 47800;
-  ClockMode clock = ClockMode::kWall;  ///< --clock wall|sim
-  bool realtime = false;               ///< --realtime
-  double seconds = 0.0;                ///< --seconds: run length cap [s] (0: the robot's own)
-  std::uint32_t seed = 1;              ///< --seed: the sim robot's scene jitter
+  ClockMode clock = ClockMode::kWall;   ///< --clock wall|sim
+  bool realtime = false;                ///< --realtime
+  double seconds = 0.0;                 ///< --seconds: run length cap [s] (0: the robot's own)
+  std::uint32_t seed = 1;               ///< --seed: the sim robot's scene jitter
   std::string out_dir = "onboard_out";  ///< --out DIR
   double sim_timeout_s = 5.0;  ///< --sim-timeout: sim clock ends when no datagram for this long
 };

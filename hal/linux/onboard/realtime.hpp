@@ -8,8 +8,8 @@
 namespace teleop::onboard {
 
 struct RealtimeResult {
-  bool fifo = false;    ///< SCHED_FIFO granted
-  bool locked = false;  ///< mlockall granted
+  bool fifo = false;     ///< SCHED_FIFO granted
+  bool locked = false;   ///< mlockall granted
   std::string warnings;  ///< one line per refusal (empty when both were granted)
 };
 

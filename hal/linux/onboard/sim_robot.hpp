@@ -20,9 +20,9 @@ struct SimRobotOptions {
   std::string scene;  ///< a host_sim scene name
   std::string profile = "tiago";
   control::ControlParams params{};
-  std::string out_dir;       ///< where the outputs go (created)
-  double seconds = 0.0;      ///< run length cap [s]; 0: the scene's own
-  std::uint32_t seed = 1;    ///< the scene's placement jitter
+  std::string out_dir;           ///< where the outputs go (created)
+  double seconds = 0.0;          ///< run length cap [s]; 0: the scene's own
+  std::uint32_t seed = 1;        ///< the scene's placement jitter
   std::string op_label = "udp";  ///< the operator's name in measures.json
 };
 

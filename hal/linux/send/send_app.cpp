@@ -10,6 +10,7 @@
 #include "firmware/protocol/operator_sender.hpp"
 #include "hal/linux/key_file.hpp"
 #include "hal/linux/monotonic_clock.hpp"
+#include "hal/linux/onboard/onboard_app.hpp"
 #include "hal/linux/random.hpp"
 #include "hal/linux/send/delay_queue.hpp"
 #include "hal/linux/send/send_options.hpp"
@@ -35,8 +36,8 @@ constexpr std::uint32_t kSimWindowTicks = 64;
 constexpr int kSimWaitMs = 5000;
 
 struct Counts {
-  std::uint64_t packets = 0;  ///< encoded new samples
-  std::uint64_t lost = 0;     ///< dropped by --loss
+  std::uint64_t packets = 0;   ///< encoded new samples
+  std::uint64_t lost = 0;      ///< dropped by --loss
   std::uint64_t statuses = 0;  ///< authenticated statuses received
   std::uint64_t rejected_statuses = 0;
   std::uint64_t send_errors = 0;
@@ -54,9 +55,10 @@ class Player {
       if (n < 0) {
         return;
       }
-      const auto size = static_cast<std::size_t>(n) <= rx_.size() ? static_cast<std::size_t>(n)
-                                                                   : rx_.size();
-      if (protocol::accepted(sender_.accept_status({rx_.data(), size}, now_ns, status_))) {
+      const auto size =
+          static_cast<std::size_t>(n) <= rx_.size() ? static_cast<std::size_t>(n) : rx_.size();
+      const protocol::StatusVerdict v = sender_.accept_status({rx_.data(), size}, now_ns, status_);
+      if (v == protocol::StatusVerdict::kAccepted || v == protocol::StatusVerdict::kRebound) {
         ++counts_.statuses;
         has_status_ = true;
       } else {
@@ -67,14 +69,14 @@ class Player {
 
   /// Hello packets until the robot's status names its session. False if it never answers.
   bool handshake(const io::OperatorInput<double>& hello, bool sim_clock) {
-    for (int i = 0; i < kHelloAttempts && !sender_.bound(); ++i) {
+    for (int i = 0; i < kHelloAttempts && !(sender_.robot_nonce() != 0); ++i) {
       const std::uint64_t now = sim_clock ? 0 : hal::monotonic_ns();
       send_now(hello, now);
       if (peer_.wait_readable(kHelloIntervalMs)) {
         drain_status(sim_clock ? 0 : hal::monotonic_ns());
       }
     }
-    return sender_.bound();
+    return (sender_.robot_nonce() != 0);
   }
 
   /// Encodes `in` and sends it now (no loss or jitter).
@@ -217,7 +219,7 @@ int run_send(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   const hal::KeyFileResult key = hal::load_key_file(o.key_file.c_str());
   if (!key.ok()) {
-    err << "tools/send: " << o.key_file << ": " << hal::key_file_message(key) << "\n";
+    err << "tools/send: " << o.key_file << ": " << onboard::key_problem(key) << "\n";
     return 2;
   }
   host_sim::CsvLoad load = host_sim::load_operator_csv(o.csv);
