@@ -3,7 +3,11 @@ teleop_add_test(test_hal_linux SOURCES
   sodium_hmac_test.cpp
   key_file_test.cpp)
 
-# tools/keygen end to end, its key read back by the loader the robot runs.
+# tools/keygen end to end, its key read back by the loader the robot runs (native builds:
+# the script runs the checker directly).
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_executable(key_file_check key_file_check.cpp)
 target_link_libraries(key_file_check PRIVATE teleop_hal)

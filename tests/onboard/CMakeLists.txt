@@ -1,16 +1,25 @@
-# The onboard program and tools/send: their parts, the link under injected faults (in
-# process, real sockets on 127.0.0.1, simulated clock), and the programs end to end.
+# The onboard program and tools/send: their parts and the link end to end (in process, real
+# sockets on 127.0.0.1, simulated clock; also under qemu in the aarch64 build), the link under
+# every injected fault, and the programs end to end (native builds).
 if(TARGET teleop_onboard_lib)
   teleop_add_test(test_onboard SOURCES
     onboard_parts_test.cpp
-    link_faults_test.cpp
+    link_lossless_test.cpp
     ../host_sim/lsan_suppressions.cpp
     LIBS teleop_onboard_lib)
-  teleop_add_test(test_onboard_programs TIMEOUT 300 SOURCES
-    onboard_program_test.cpp
-    ../host_sim/lsan_suppressions.cpp
-    LIBS teleop_onboard_lib teleop_host_sim)
-  target_compile_definitions(test_onboard_programs PRIVATE
-    TELEOP_ONBOARD_EXE="$<TARGET_FILE:teleop_onboard>")
-  add_dependencies(test_onboard_programs teleop_onboard)
+  if(NOT CMAKE_CROSSCOMPILING)
+    teleop_add_test(test_onboard_faults SOURCES
+      link_faults_test.cpp
+      ../host_sim/lsan_suppressions.cpp
+      LIBS teleop_onboard_lib)
+  endif()
+  if(TARGET teleop_host_sim)
+    teleop_add_test(test_onboard_programs TIMEOUT 300 SOURCES
+      onboard_program_test.cpp
+      ../host_sim/lsan_suppressions.cpp
+      LIBS teleop_onboard_lib teleop_host_sim)
+    target_compile_definitions(test_onboard_programs PRIVATE
+      TELEOP_ONBOARD_EXE="$<TARGET_FILE:teleop_onboard>")
+    add_dependencies(test_onboard_programs teleop_onboard)
+  endif()
 endif()

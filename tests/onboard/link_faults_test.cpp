@@ -62,16 +62,6 @@ class Burst final : public FaultModel {
   std::uint64_t from_, to_;
 };
 
-TEST(LinkFaults, Lossless_AcceptsEveryPacketAndSucceeds) {
-  LinkRig rig(kScene, kSeconds);
-  Perfect net;
-  const RigResult r = rig.run(net);
-  expect_safe(r);
-  EXPECT_TRUE(r.success);
-  EXPECT_EQ(r.guard.accepted, r.packets);
-  EXPECT_EQ(r.losses, 0U);
-}
-
 TEST(LinkFaults, TenPercentLoss_StillSucceeds) {
   LinkRig rig(kScene, kSeconds);
   RandomLoss net(0.10, 7);
@@ -305,63 +295,6 @@ TEST(LinkFaults, ReplayedPackets_OfAnOldSession_AreRefusedAfterANewOne) {
   EXPECT_GT(r.guard.old_session, 0U);
   EXPECT_EQ(r.guard.replayed + r.guard.old_session, net.replayed);
   EXPECT_EQ(r.guard.sessions_started, 2U);
-}
-
-/// 100 datagrams per tick besides the real traffic: half garbage, half forged packets with
-/// a well-formed header bound to the robot's nonce and a random tag (each costs a tag check).
-class Flood final : public FaultModel {
- public:
-  explicit Flood(std::uint64_t real_packet) : template_(real_packet) {}
-  void deliver(const Bytes& b, std::uint64_t /*k*/, const Send& send) override {
-    if (shape_.empty()) {
-      shape_ = b;
-    }
-    pending_.push_back(b);
-    (void)send;
-  }
-  void before_tick(std::uint64_t /*k*/, const Send& send) override {
-    for (int i = 0; i < 100; ++i) {
-      if (i % 2 == 0 || shape_.empty()) {
-        Bytes g(1 + bytes_(rng_) % 200);
-        for (auto& x : g) {
-          x = static_cast<std::uint8_t>(bytes_(rng_));
-        }
-        g[0] = 0;  // never the magic's first byte: counted as bad magic (or too short)
-        (g.size() < 8 ? too_short : bad_magic) += 1;
-        send(g);
-      } else {
-        Bytes f = shape_;
-        for (std::size_t j = f.size() - 16; j < f.size(); ++j) {
-          f[j] = static_cast<std::uint8_t>(bytes_(rng_));
-        }
-        ++forged;
-        send(f);
-      }
-    }
-    for (const Bytes& b : pending_) {
-      send(b);  // the real packet after the flood of this tick
-    }
-    pending_.clear();
-  }
-  std::uint64_t too_short = 0, bad_magic = 0, forged = 0;
-
- private:
-  std::uint64_t template_;
-  Bytes shape_;
-  std::vector<Bytes> pending_;
-  std::mt19937 rng_{13};
-  std::uniform_int_distribution<unsigned> bytes_{0, 255};
-};
-
-TEST(LinkFaults, FloodAtHundredTimesTheRate_DoesNotStarveTheOperator) {
-  LinkRig rig(kScene, 4.0);  // 2000 ticks, 200 000 flood datagrams
-  Flood net(0);
-  const RigResult r = rig.run(net);
-  expect_safe(r);
-  EXPECT_EQ(r.losses, 0U) << "the real operator was starved";
-  EXPECT_EQ(r.guard.accepted, r.packets);
-  EXPECT_EQ(r.guard.bad_tag, net.forged);
-  EXPECT_EQ(r.guard.bad_magic + r.guard.too_short, net.bad_magic + net.too_short);
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+// The link end to end on a clean network and under a flood: real sockets on 127.0.0.1, the
+// onboard loop on the simulated clock, host_sim's scripted operator. Short enough to run on
+// every target (the aarch64 build runs it under qemu); the other faults are in
+// link_faults_test.cpp.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/onboard/link_rig.hpp"
+
+namespace teleop::onboard::testing {
+namespace {
+
+constexpr const char* kScene = "base_arm";
+constexpr double kSeconds = 60.0;
+
+void expect_safe(const RigResult& r) {
+  EXPECT_EQ(r.out_of_limits, 0U);
+  EXPECT_EQ(r.late_stops, 0U) << "a silence the watchdog did not flag in time + 1 tick";
+  EXPECT_EQ(r.base_not_stopped, 0U) << "the base still moving after a silence";
+}
+
+TEST(LinkEndToEnd, Lossless_AcceptsEveryPacketAndSucceeds) {
+  LinkRig rig(kScene, kSeconds);
+  Perfect net;
+  const RigResult r = rig.run(net);
+  expect_safe(r);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.guard.accepted, r.packets);
+  EXPECT_EQ(r.losses, 0U);
+}
+
+/// 100 datagrams per tick besides the real traffic: half garbage, half forged packets with
+/// a well-formed header bound to the robot's nonce and a random tag (each costs a tag check).
+class Flood final : public FaultModel {
+ public:
+  explicit Flood(std::uint64_t real_packet) : template_(real_packet) {}
+  void deliver(const Bytes& b, std::uint64_t /*k*/, const Send& send) override {
+    if (shape_.empty()) {
+      shape_ = b;
+    }
+    pending_.push_back(b);
+    (void)send;
+  }
+  void before_tick(std::uint64_t /*k*/, const Send& send) override {
+    for (int i = 0; i < 100; ++i) {
+      if (i % 2 == 0 || shape_.empty()) {
+        Bytes g(1 + bytes_(rng_) % 200);
+        for (auto& x : g) {
+          x = static_cast<std::uint8_t>(bytes_(rng_));
+        }
+        g[0] = 0;  // never the magic's first byte: counted as bad magic (or too short)
+        (g.size() < 8 ? too_short : bad_magic) += 1;
+        send(g);
+      } else {
+        Bytes f = shape_;
+        for (std::size_t j = f.size() - 16; j < f.size(); ++j) {
+          f[j] = static_cast<std::uint8_t>(bytes_(rng_));
+        }
+        ++forged;
+        send(f);
+      }
+    }
+    for (const Bytes& b : pending_) {
+      send(b);  // the real packet after the flood of this tick
+    }
+    pending_.clear();
+  }
+  std::uint64_t too_short = 0, bad_magic = 0, forged = 0;
+
+ private:
+  std::uint64_t template_;
+  Bytes shape_;
+  std::vector<Bytes> pending_;
+  std::mt19937 rng_{13};
+  std::uniform_int_distribution<unsigned> bytes_{0, 255};
+};
+
+TEST(LinkEndToEnd, FloodAtHundredTimesTheRate_DoesNotStarveTheOperator) {
+  LinkRig rig(kScene, 4.0);  // 2000 ticks, 200 000 flood datagrams
+  Flood net(0);
+  const RigResult r = rig.run(net);
+  expect_safe(r);
+  EXPECT_EQ(r.losses, 0U) << "the real operator was starved";
+  EXPECT_EQ(r.guard.accepted, r.packets);
+  EXPECT_EQ(r.guard.bad_tag, net.forged);
+  EXPECT_EQ(r.guard.bad_magic + r.guard.too_short, net.bad_magic + net.too_short);
+}
+
+}  // namespace
+}  // namespace teleop::onboard::testing
