@@ -3,6 +3,8 @@
 # tests and the benchmark.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# fontconfig: only to free its caches at exit (cairo's text uses it).
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 find_library(BOX2D_LIBRARY box2d REQUIRED)
 find_path(BOX2D_INCLUDE_DIR box2d/box2d.h REQUIRED)
 
@@ -23,13 +25,16 @@ add_library(teleop_host_sim STATIC
   run_report.cpp
   render_topdown.cpp
   render_gui.cpp
+  render_png.cpp
+  output_file.cpp
   cli.cpp
   app.cpp
 )
 # Box2D and cairo are system headers: their warnings are not ours.
-target_include_directories(teleop_host_sim SYSTEM PUBLIC ${BOX2D_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS})
+target_include_directories(teleop_host_sim SYSTEM PUBLIC ${BOX2D_INCLUDE_DIR} ${CAIRO_INCLUDE_DIRS}
+                           ${FONTCONFIG_INCLUDE_DIRS})
 target_link_libraries(teleop_host_sim PUBLIC teleop_firmware teleop_hal ${BOX2D_LIBRARY}
-                      ${CAIRO_LINK_LIBRARIES})
+                      ${CAIRO_LINK_LIBRARIES} ${FONTCONFIG_LINK_LIBRARIES})
 
 add_executable(host_sim main.cpp)
 target_link_libraries(host_sim PRIVATE teleop_host_sim)

@@ -2,15 +2,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
 #include "host_sim/cli.hpp"
 #include "host_sim/csv_operator.hpp"
+#include "host_sim/output_file.hpp"
 #include "host_sim/render.hpp"
+#include "host_sim/run_limits.hpp"
 #include "host_sim/run_report.hpp"
 #include "host_sim/simulation.hpp"
 
@@ -108,7 +110,8 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return 2;
     }
     if (seconds <= 0.0) {
-      seconds = load.rows.back().t_s + 1.0;
+      // The parser holds t within kMaxRunSeconds; the extra second stays within it too.
+      seconds = std::min(load.rows.back().t_s + 1.0, kMaxRunSeconds);
     }
     op = std::make_unique<CsvOperator>(std::move(load.rows));
   } else {
@@ -126,7 +129,7 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   const std::string dir = o.out_dir + "/";
   TickLog log(dir + "log.csv");
   if (!log.ok()) {
-    err << "host_sim: cannot write " << dir << "log.csv\n";
+    err << "host_sim: " << log.error() << "\n";
     return 1;
   }
 
@@ -140,18 +143,30 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   sim.set_log(&log);
   ProgressBar bar(sim.duration_s());
   const auto* scripted = dynamic_cast<const ScriptedOperator*>(&sim.op());
-  sim.run([&](double t) { bar.update(t, scripted != nullptr ? scripted->current() : "replay"); });
+  // A log that cannot be written ends the run: the rest of it would be lost too.
+  while (sim.step() && log.ok()) {
+    bar.update(sim.t_s(), scripted != nullptr ? scripted->current() : "replay");
+  }
   bar.finish();
-
-  const RunInfo info{scene.name, o.op, o.profile, o.seed};
-  std::ofstream json(dir + "measures.json", std::ios::binary);
-  json << measures_json(sim, info);
-  if (!json) {
-    err << "host_sim: cannot write " << dir << "measures.json\n";
+  if (!log.close()) {
+    err << "host_sim: " << log.error() << "\n";
     return 1;
   }
-  if (!render_topdown(sim, dir + "topdown.png") || !render_gui(sim, dir + "gui.png")) {
-    err << "host_sim: cannot write the pictures in " << dir << "\n";
+
+  const RunInfo info{scene.name, o.op, o.profile, o.seed};
+  const auto write_picture = [](const std::string& path, const std::string& png) {
+    return png.empty() ? output_error(path, "cairo could not draw the picture")
+                       : write_output_file(path, png);
+  };
+  std::string failed = write_output_file(dir + "measures.json", measures_json(sim, info));
+  if (failed.empty()) {
+    failed = write_picture(dir + "topdown.png", topdown_png(sim));
+  }
+  if (failed.empty()) {
+    failed = write_picture(dir + "gui.png", gui_png(sim));
+  }
+  if (!failed.empty()) {
+    err << "host_sim: " << failed << "\n";
     return 1;
   }
   out << summary_text(sim, info);

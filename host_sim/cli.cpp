@@ -11,6 +11,7 @@
 #include "firmware/control/control_param_text.hpp"
 #include "firmware/profiles/profiles.hpp"
 #include "host_sim/controller.hpp"
+#include "host_sim/run_limits.hpp"
 #include "host_sim/scene.hpp"
 
 namespace teleop::host_sim {
@@ -294,8 +295,9 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       p.options.op = v;
     } else if (a == "--seconds") {
       double s = 0.0;
-      if (!parse_double(v, s) || s <= 0.0 || s > 86400.0) {
-        return fail("--seconds wants a number of seconds in (0, 86400], got '" + v + "'");
+      if (!parse_double(v, s) || s <= 0.0 || s > kMaxRunSeconds) {
+        return fail("--seconds wants a number of seconds in (0, " + num_text(kMaxRunSeconds) +
+                    "], got '" + v + "'");
       }
       p.options.seconds = s;
     } else if (a == "--seed") {

@@ -6,6 +6,10 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
+
+#include "firmware/protocol/operator_input_packet.hpp"
+#include "host_sim/run_limits.hpp"
 
 namespace teleop::host_sim {
 
@@ -13,6 +17,7 @@ namespace {
 constexpr std::array<const char*, 13> kHandFields{"px",    "py",    "pz",       "qw",      "qx",
                                                   "qy",    "qz",    "grip",     "trigger", "menu",
                                                   "pad_x", "pad_y", "pad_press"};
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -29,10 +34,68 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-bool to_number(const std::string& s, double& v) {
+enum class NumberParse { kOk, kNotANumber, kNotFinite };
+
+NumberParse to_number(const std::string& s, double& v) {
   const char* end = s.data() + s.size();
   const auto r = std::from_chars(s.data(), end, v);
-  return !s.empty() && r.ec == std::errc() && r.ptr == end && std::isfinite(v);
+  if (s.empty() || r.ptr != end || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
+    return NumberParse::kNotANumber;
+  }
+  // from_chars reads "inf", "nan" and 1e999 (out of range): a number, but not a usable one.
+  return r.ec == std::errc() && std::isfinite(v) ? NumberParse::kOk : NumberParse::kNotFinite;
+}
+
+std::string num_text(double v) {
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return {buf.data(), r.ptr};
+}
+
+/// The one line for a value outside [lo, hi] (empty when inside).
+std::string range_error(const std::string& column, const std::string& cell, double v, double lo,
+                        double hi, const char* what) {
+  if (v >= lo && v <= hi) {
+    return {};
+  }
+  std::string e = "column '";
+  e.append(column).append("' = ").append(cell).append(" is out of range: ").append(what);
+  e.append(" in [").append(num_text(lo)).append(", ").append(num_text(hi)).append("]");
+  return e;
+}
+
+/// Checks one row's values against the operator-input packet's ranges, so that a recording
+/// holds only what the robot would accept over the wire. Empty when all are in range.
+std::string check_ranges(const std::map<std::string, double>& v,
+                         const std::map<std::string, std::string>& cells) {
+  const double kPos = protocol::kMaxPositionM;
+  const double kQuat = protocol::kMaxQuatComponent;
+  for (const auto& [c, x] : v) {
+    const std::string& cell = cells.at(c);
+    const auto ends_with = [&c](std::string_view suffix) {
+      return c.size() >= suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(),
+                                                    suffix.data(), suffix.size()) == 0;
+    };
+    std::string e;
+    if (c == "t") {
+      e = range_error(c, cell, x, 0.0, kMaxRunSeconds, "t [s] must be");
+      e.append(e.empty() ? "" : " (the longest run, as for --seconds)");
+    } else if (ends_with("_px") || ends_with("_py") || ends_with("_pz")) {
+      e = range_error(c, cell, x, -kPos, kPos, "a position [m] must be");
+    } else if (ends_with("_qw") || ends_with("_qx") || ends_with("_qy") || ends_with("_qz")) {
+      e = range_error(c, cell, x, -kQuat, kQuat, "a quaternion component must be");
+    } else if (ends_with("_grip") || ends_with("_trigger")) {
+      e = range_error(c, cell, x, 0.0, 1.0, "it must be");
+    } else if (ends_with("_pad_x") || ends_with("_pad_y")) {
+      e = range_error(c, cell, x, -1.0, 1.0, "it must be");
+    } else if (x != 0.0 && x != 1.0) {  // menu, pad_press, dropout
+      e = "column '" + c + "' must be 0 or 1, got '" + cell + "'";
+    }
+    if (!e.empty()) {
+      return e;
+    }
+  }
+  return {};
 }
 }  // namespace
 
@@ -49,7 +112,7 @@ std::vector<std::string> operator_csv_columns() {
 
 CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
   CsvLoad load;
-  const std::vector<std::string> columns = operator_csv_columns();
+  std::vector<std::string> columns = operator_csv_columns();
   std::map<std::string, std::size_t> index;  // column name -> position in the file
   std::istringstream in(text);
   std::string line;
@@ -63,6 +126,9 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
   };
   while (std::getline(in, line)) {
     ++line_no;
+    if (line_no == 1 && line.compare(0, kUtf8Bom.size(), kUtf8Bom) == 0) {
+      line.erase(0, kUtf8Bom.size());  // spreadsheets save UTF-8 CSV with a byte-order mark
+    }
     if (!line.empty() && line.back() == '\r') {
       line.pop_back();
     }
@@ -72,12 +138,19 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
     const std::vector<std::string> cells = split(line);
     if (!have_header) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
-        index[cells[i]] = i;
+        const auto [at, inserted] = index.emplace(cells[i], i);
+        if (!inserted) {
+          return fail("column '" + cells[i] + "' appears twice (fields " +
+                      std::to_string(at->second + 1) + " and " + std::to_string(i + 1) + ")");
+        }
       }
       for (const std::string& c : columns) {
         if (index.count(c) == 0) {
           return fail("header misses column '" + c + "'");
         }
+      }
+      if (index.count(kDropoutColumn) != 0) {
+        columns.emplace_back(kDropoutColumn);
       }
       width = cells.size();
       have_header = true;
@@ -88,18 +161,30 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
                   std::to_string(cells.size()));
     }
     std::map<std::string, double> v;
+    std::map<std::string, std::string> cell_of;
     for (const std::string& c : columns) {
+      const std::string& cell = cells[index[c]];
       double x = 0.0;
-      if (!to_number(cells[index[c]], x)) {
-        return fail("column '" + c + "' is not a number: '" + cells[index[c]] + "'");
+      switch (to_number(cell, x)) {
+        case NumberParse::kOk:
+          break;
+        case NumberParse::kNotANumber:
+          return fail("column '" + c + "' is not a number: '" + cell + "'");
+        case NumberParse::kNotFinite:
+          return fail("column '" + c + "' must be a finite number, got '" + cell + "'");
       }
       v[c] = x;
+      cell_of[c] = cell;
+    }
+    if (const std::string e = check_ranges(v, cell_of); !e.empty()) {
+      return fail(e);
     }
     CsvRow row;
     row.t_s = v["t"];
-    if (row.t_s < 0.0 || (!load.rows.empty() && row.t_s < load.rows.back().t_s)) {
-      return fail("t must be >= 0 and non-decreasing");
+    if (!load.rows.empty() && row.t_s < load.rows.back().t_s) {
+      return fail("t must be non-decreasing");
     }
+    row.dropout = v.count(kDropoutColumn) != 0 && v[kDropoutColumn] != 0.0;
     io::OperatorInput<double>& s = row.input;
     s.head.pose.orientation_wxyz = {v["head_qw"], v["head_qx"], v["head_qy"], v["head_qz"]};
     s.head.pose.position_m = {v["head_px"], v["head_py"], v["head_pz"]};
@@ -110,21 +195,6 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
       h.pose.pose.position_m = {v[p + "px"], v[p + "py"], v[p + "pz"]};
       h.pose.pose.orientation_wxyz = {v[p + "qw"], v[p + "qx"], v[p + "qy"], v[p + "qz"]};
       h.pose.tracked = true;
-      for (const char* b : {"grip", "trigger"}) {
-        if (v[p + b] < 0.0 || v[p + b] > 1.0) {
-          return fail("column '" + p + b + "' must be in [0, 1]");
-        }
-      }
-      for (const char* b : {"menu", "pad_press"}) {
-        if (v[p + b] != 0.0 && v[p + b] != 1.0) {
-          return fail("column '" + p + b + "' must be 0 or 1");
-        }
-      }
-      for (const char* b : {"pad_x", "pad_y"}) {
-        if (v[p + b] < -1.0 || v[p + b] > 1.0) {
-          return fail("column '" + p + b + "' must be in [-1, 1]");
-        }
-      }
       h.grip = v[p + "grip"];
       h.trigger = v[p + "trigger"];
       h.menu = v[p + "menu"] != 0.0;
@@ -159,15 +229,19 @@ CsvOperator::CsvOperator(std::vector<CsvRow> rows, double rig_rate_hz)
     : rows_(std::move(rows)), rig_rate_hz_(rig_rate_hz) {}
 
 void CsvOperator::sample(const Observation& obs, io::OperatorInput<double>& in) {
-  // Rows that have started by now; the last of them is the held state.
+  // Rows that have started by now; the last of them is the held state. A row that shares
+  // its t with the one before waits for the next tick, so that it does not hide that one.
   bool changed = false;
   while (next_ < rows_.size() && rows_[next_].t_s <= obs.t_s + 1e-9) {
+    if (changed && rows_[next_].t_s == rows_[next_ - 1].t_s) {
+      break;
+    }
     ++next_;
     changed = true;
   }
   done_ = next_ >= rows_.size();
-  if (next_ == 0) {
-    return;  // before the first row the rig has sent nothing
+  if (next_ == 0 || rows_[next_ - 1].dropout) {
+    return;  // before the first row, and during a dropout, the rig sends nothing
   }
   const auto frame = static_cast<std::uint32_t>(std::floor(obs.t_s * rig_rate_hz_ + 1e-9));
   if (started_ && !changed && frame == last_frame_) {

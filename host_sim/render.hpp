@@ -2,7 +2,8 @@
 // The two pictures of a run, drawn with cairo: the home from above (walls, furniture,
 // receptacles, objects, the base's path, the arms' reach) and the operator's status frame
 // as the headset shows it (arm states, torso gauge, obstacle mini-map with its red zone,
-// warnings, countdown).
+// warnings, countdown). They are returned as PNG bytes, so that the caller writes the files
+// with the same checks as every other output.
 
 #include <string>
 
@@ -10,10 +11,15 @@
 
 namespace teleop::host_sim {
 
-/// Writes topdown.png; false when the file cannot be written.
-bool render_topdown(const Simulation& sim, const std::string& path);
+/// topdown.png's bytes; empty when cairo could not draw or encode it.
+std::string topdown_png(const Simulation& sim);
 
-/// Writes gui.png from the last status frame; false when the file cannot be written.
-bool render_gui(const Simulation& sim, const std::string& path);
+/// gui.png's bytes, from the last status frame; empty when cairo could not draw or encode it.
+std::string gui_png(const Simulation& sim);
+
+/// Frees cairo's and fontconfig's process-wide caches (fonts, patterns, the configuration).
+/// Call once at exit, when no cairo object is alive; drawing afterwards is still allowed
+/// (both libraries initialise again), only slower.
+void release_render_caches();
 
 }  // namespace teleop::host_sim

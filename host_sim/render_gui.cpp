@@ -8,6 +8,7 @@
 
 #include "host_sim/controller.hpp"
 #include "host_sim/render.hpp"
+#include "host_sim/render_png.hpp"
 #include "host_sim/simulation.hpp"
 
 namespace teleop::host_sim {
@@ -178,7 +179,7 @@ std::vector<std::string> warnings(const io::Status<double>& s, const control::Co
 }
 }  // namespace
 
-bool render_gui(const Simulation& sim, const std::string& path) {
+std::string gui_png(const Simulation& sim) {
   const io::Status<double>& s = sim.status();
   const control::ControlParams& params = sim.controller().params();
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kW, kH);
@@ -230,9 +231,9 @@ bool render_gui(const Simulation& sim, const std::string& path) {
   text(cr, kW - 200, kH - 14, foot, 12);
 
   cairo_destroy(cr);
-  const bool ok = cairo_surface_write_to_png(surface, path.c_str()) == CAIRO_STATUS_SUCCESS;
+  std::string png = png_bytes(surface);
   cairo_surface_destroy(surface);
-  return ok;
+  return png;
 }
 
 }  // namespace teleop::host_sim

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "host_sim/render.hpp"
+#include "host_sim/render_png.hpp"
 
 namespace teleop::host_sim {
 
@@ -48,7 +49,7 @@ void object_colour(cairo_t* cr, Where w) {
 }
 }  // namespace
 
-bool render_topdown(const Simulation& sim, const std::string& path) {
+std::string topdown_png(const Simulation& sim) {
   const SceneLayout& l = sim.objects().layout();
   const double room_w = 2.0 * l.room.half_extent.x + 0.2;
   const double room_h = 2.0 * l.room.half_extent.y + 0.2;
@@ -178,9 +179,9 @@ bool render_topdown(const Simulation& sim, const std::string& path) {
   label(cr, margin, h - 20, caption, 13);
 
   cairo_destroy(cr);
-  const bool ok = cairo_surface_write_to_png(surface, path.c_str()) == CAIRO_STATUS_SUCCESS;
+  std::string png = png_bytes(surface);
   cairo_surface_destroy(surface);
-  return ok;
+  return png;
 }
 
 }  // namespace teleop::host_sim

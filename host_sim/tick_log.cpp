@@ -1,7 +1,11 @@
 #include "host_sim/tick_log.hpp"
 
 #include <array>
+#include <cerrno>
 #include <charconv>
+#include <cstring>
+
+#include "host_sim/output_file.hpp"
 
 namespace teleop::host_sim {
 
@@ -38,10 +42,14 @@ std::string TickLog::header() {
   return h;
 }
 
-TickLog::TickLog(const std::string& path) : file_(std::fopen(path.c_str(), "wb")) {
-  if (file_ != nullptr) {
-    const std::string h = header() + "\n";
-    std::fwrite(h.data(), 1, h.size(), file_);
+TickLog::TickLog(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "wb")) {
+  if (file_ == nullptr) {
+    fail(errno);
+    return;
+  }
+  const std::string h = header() + "\n";
+  if (std::fwrite(h.data(), 1, h.size(), file_) != h.size()) {
+    fail(errno);
   }
   row_.reserve(1024);
 }
@@ -52,9 +60,29 @@ TickLog::~TickLog() {
   }
 }
 
+void TickLog::fail(int errno_value) {
+  if (error_.empty()) {
+    error_ = output_error(path_, std::strerror(errno_value));
+  }
+}
+
+bool TickLog::close() {
+  if (file_ != nullptr) {
+    // The stream buffers: a full disk may show only at the flush or the close.
+    if (std::fflush(file_) != 0) {
+      fail(errno);
+    }
+    if (std::fclose(file_) != 0) {
+      fail(errno);
+    }
+    file_ = nullptr;
+  }
+  return ok();
+}
+
 void TickLog::write(double t_s, const io::TickRecord<double>& rec, const io::RobotState<double>& st,
                     int errors) {
-  if (file_ == nullptr) {
+  if (file_ == nullptr || !ok()) {
     return;
   }
   row_.clear();
@@ -87,7 +115,9 @@ void TickLog::write(double t_s, const io::TickRecord<double>& rec, const io::Rob
   put_int(row_, rec.limits_hit);
   put_int(row_, errors);
   row_.back() = '\n';
-  std::fwrite(row_.data(), 1, row_.size(), file_);
+  if (std::fwrite(row_.data(), 1, row_.size(), file_) != row_.size()) {
+    fail(errno);
+  }
 }
 
 }  // namespace teleop::host_sim

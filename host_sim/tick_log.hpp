@@ -20,17 +20,28 @@ class TickLog {
   TickLog(const TickLog&) = delete;
   TickLog& operator=(const TickLog&) = delete;
 
-  bool ok() const noexcept { return file_ != nullptr; }
+  /// False once opening or any write failed (the first failure is kept in error()).
+  bool ok() const noexcept { return error_.empty(); }
+  /// "cannot write PATH: REASON" for the first failure; empty while ok().
+  const std::string& error() const noexcept { return error_; }
   /// One row: the tick's record (commands, flags) and the robot's state after the tick.
+  /// Does nothing once a write has failed.
   void write(double t_s, const io::TickRecord<double>& rec, const io::RobotState<double>& st,
              int errors);
+  /// Flushes and closes the file; false (with error()) when that or an earlier write
+  /// failed. Idempotent; the destructor closes without reporting.
+  bool close();
 
   /// The header line (without the newline), for tests and docs.
   static std::string header();
 
  private:
+  void fail(int errno_value);
+
+  std::string path_;
   std::FILE* file_ = nullptr;
   std::string row_;
+  std::string error_;
 };
 
 }  // namespace teleop::host_sim
