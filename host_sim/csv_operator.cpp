@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -46,18 +47,29 @@ NumberParse to_number(const std::string& s, double& v) {
   return r.ec == std::errc() && std::isfinite(v) ? NumberParse::kOk : NumberParse::kNotFinite;
 }
 
-std::string num_text(double v) {
+/// The shortest text that reads back as `v` (a float bound prints as "1.01", not its double).
+template <class T>
+std::string num_text(T v) {
   std::array<char, 32> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
   return {buf.data(), r.ptr};
 }
 
-/// The one line for a value outside [lo, hi] (empty when inside).
-std::string range_error(const std::string& column, const std::string& cell, double v, double lo,
-                        double hi, const char* what) {
-  if (v >= lo && v <= hi) {
-    return {};
+/// `x` as the packet carries it (binary32, rounded to nearest) within [lo, hi]: the
+/// decoder's own check, so a value passes here exactly when it would pass on the wire.
+bool in_wire_range(double x, float lo, float hi) {
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  if (!(x >= -kFloatMax && x <= kFloatMax)) {
+    return false;
   }
+  const auto f = static_cast<float>(x);
+  return f >= lo && f <= hi;
+}
+
+/// The one line for a value outside its range.
+template <class T>
+std::string range_error(const std::string& column, const std::string& cell, T lo, T hi,
+                        const char* what) {
   std::string e = "column '";
   e.append(column).append("' = ").append(cell).append(" is out of range: ").append(what);
   e.append(" in [").append(num_text(lo)).append(", ").append(num_text(hi)).append("]");
@@ -68,26 +80,31 @@ std::string range_error(const std::string& column, const std::string& cell, doub
 /// holds only what the robot would accept over the wire. Empty when all are in range.
 std::string check_ranges(const std::map<std::string, double>& v,
                          const std::map<std::string, std::string>& cells) {
-  const double kPos = protocol::kMaxPositionM;
-  const double kQuat = protocol::kMaxQuatComponent;
+  using protocol::kMaxPositionM;
+  using protocol::kMaxQuatComponent;
   for (const auto& [c, x] : v) {
     const std::string& cell = cells.at(c);
     const auto ends_with = [&c](std::string_view suffix) {
       return c.size() >= suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(),
                                                     suffix.data(), suffix.size()) == 0;
     };
+    const auto wire = [&](float lo, float hi, const char* what) {
+      return in_wire_range(x, lo, hi) ? std::string() : range_error(c, cell, lo, hi, what);
+    };
     std::string e;
     if (c == "t") {
-      e = range_error(c, cell, x, 0.0, kMaxRunSeconds, "t [s] must be");
-      e.append(e.empty() ? "" : " (the longest run, as for --seconds)");
+      if (!(x >= 0.0 && x <= kMaxRunSeconds)) {
+        e = range_error(c, cell, 0.0, kMaxRunSeconds, "t [s] must be");
+        e.append(" (the longest run, as for --seconds)");
+      }
     } else if (ends_with("_px") || ends_with("_py") || ends_with("_pz")) {
-      e = range_error(c, cell, x, -kPos, kPos, "a position [m] must be");
+      e = wire(-kMaxPositionM, kMaxPositionM, "a position [m] must be");
     } else if (ends_with("_qw") || ends_with("_qx") || ends_with("_qy") || ends_with("_qz")) {
-      e = range_error(c, cell, x, -kQuat, kQuat, "a quaternion component must be");
+      e = wire(-kMaxQuatComponent, kMaxQuatComponent, "a quaternion component must be");
     } else if (ends_with("_grip") || ends_with("_trigger")) {
-      e = range_error(c, cell, x, 0.0, 1.0, "it must be");
+      e = wire(0.0F, 1.0F, "it must be");
     } else if (ends_with("_pad_x") || ends_with("_pad_y")) {
-      e = range_error(c, cell, x, -1.0, 1.0, "it must be");
+      e = wire(-1.0F, 1.0F, "it must be");
     } else if (x != 0.0 && x != 1.0) {  // menu, pad_press, dropout
       e = "column '" + c + "' must be 0 or 1, got '" + cell + "'";
     }

@@ -7,6 +7,9 @@ teleop_add_test(test_host_sim SOURCES
   cli_test.cpp
   params_cli_test.cpp
   csv_operator_test.cpp
+  csv_operator_validation_test.cpp
+  recorded_operator_test.cpp
+  output_errors_test.cpp
   lsan_suppressions.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -21,3 +24,8 @@ add_test(NAME host_sim_exe_bad_argument COMMAND host_sim --no-such-flag)
 set_tests_properties(host_sim_exe_bad_argument PROPERTIES WILL_FAIL TRUE)
 add_test(NAME host_sim_exe_help COMMAND host_sim --help)
 set_tests_properties(host_sim_exe_help PROPERTIES PASS_REGULAR_EXPRESSION "usage: host_sim")
+# The real executable writing all four outputs, pictures included, exits 0: under the
+# sanitizer preset this is also the leak check of cairo's text through fontconfig.
+add_test(NAME host_sim_exe_writes_pictures
+         COMMAND host_sim --scene unimanual_translation --seconds 0.5
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/host_sim_exe_pictures)
