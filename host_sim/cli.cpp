@@ -245,9 +245,13 @@ std::string usage() {
          "Runs a scene of the simulated home headless with a scripted (or recorded) VR\n"
          "operator driving the control core; writes log.csv, measures.json, topdown.png and\n"
          "gui.png to DIR (default ./host_sim_out). With no arguments: the default scene\n"
-         "with its sequential operator. --params reads `name = value` lines, --param (repeatable,\n"
-         "after the file) sets one; --list-params prints every parameter with the value the\n"
-         "run would use. See docs/host_sim.md and docs/control-loop.md.\n";
+         "with its sequential operator. --seconds caps the run, at most 86400 s (a recording\n"
+         "runs to its last t + 1 s; its t must stay within that cap too; a row with dropout=1\n"
+         "sends nothing until the next row). --params reads `name = value` lines, --param\n"
+         "(repeatable, after the file) sets one; --list-params prints every parameter with the\n"
+         "value the run would use. Exit code 0 when the run completed, 1 when an output could\n"
+         "not be written, 2 for a bad argument or input file. See docs/host_sim.md and\n"
+         "docs/control-loop.md.\n";
 }
 
 CliParse parse_cli(const std::vector<std::string>& args) {

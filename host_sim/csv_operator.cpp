@@ -40,7 +40,8 @@ enum class NumberParse { kOk, kNotANumber, kNotFinite };
 NumberParse to_number(const std::string& s, double& v) {
   const char* end = s.data() + s.size();
   const auto r = std::from_chars(s.data(), end, v);
-  if (s.empty() || r.ptr != end || (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
+  if (s.empty() || r.ptr != end ||
+      (r.ec != std::errc() && r.ec != std::errc::result_out_of_range)) {
     return NumberParse::kNotANumber;
   }
   // from_chars reads "inf", "nan" and 1e999 (out of range): a number, but not a usable one.
@@ -85,8 +86,8 @@ std::string check_ranges(const std::map<std::string, double>& v,
   for (const auto& [c, x] : v) {
     const std::string& cell = cells.at(c);
     const auto ends_with = [&c](std::string_view suffix) {
-      return c.size() >= suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(),
-                                                    suffix.data(), suffix.size()) == 0;
+      return c.size() >= suffix.size() &&
+             c.compare(c.size() - suffix.size(), suffix.size(), suffix.data(), suffix.size()) == 0;
     };
     const auto wire = [&](float lo, float hi, const char* what) {
       return in_wire_range(x, lo, hi) ? std::string() : range_error(c, cell, lo, hi, what);

@@ -4,12 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "host_sim/app.hpp"
 #include "host_sim/csv_operator.hpp"
+#include "host_sim/run_limits.hpp"
 #include "host_sim/scene.hpp"
 #include "tests/host_sim/app_run.hpp"
 
@@ -173,6 +175,12 @@ TEST(Cli, HelpPrintsUsage_WhenAsked) {
   const AppRun r = run({"--help"});
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("usage: host_sim"), std::string::npos);
+  // The help keeps in step with the limits and the formats it names.
+  char cap[32];
+  std::snprintf(cap, sizeof cap, "%.0f s", kMaxRunSeconds);
+  EXPECT_NE(r.out.find(cap), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("dropout=1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 when an output"), std::string::npos) << r.out;
 }
 
 TEST(Cli, ListNamesEverySceneAndOperator_WhenAsked) {

@@ -95,8 +95,7 @@ TEST(OperatorCsvInput, ReadsTheOptionalDropoutColumn_WhenPresent) {
   ASSERT_TRUE(l.ok()) << l.error;
   EXPECT_FALSE(l.rows[0].dropout);
   EXPECT_TRUE(l.rows[1].dropout);
-  const CsvLoad bad =
-      parse_operator_csv(csv_text({{{"dropout", "0.5"}}}, {"dropout"}), "rec.csv");
+  const CsvLoad bad = parse_operator_csv(csv_text({{{"dropout", "0.5"}}}, {"dropout"}), "rec.csv");
   EXPECT_NE(bad.error.find("rec.csv:2: column 'dropout' must be 0 or 1"), std::string::npos)
       << bad.error;
 }
@@ -140,9 +139,8 @@ TEST(CsvOperatorPlayback, PlaysEachRowOfATieForOneTick_WhenPressAndReleaseShareT
 
 TEST(CsvOperatorPlayback, SendsNoNewSample_DuringARecordedDropout) {
   const Played p = play(
-      csv_text({{{"t", "0"}}, {{"t", "0.2"}, {"dropout", "1"}}, {{"t", "0.6"}}}, {"dropout"}),
-      1.0);
-  EXPECT_NE(p.sequence[99], p.sequence[90]);  // streaming at 90 Hz before (t < 0.2 s)
+      csv_text({{{"t", "0"}}, {{"t", "0.2"}, {"dropout", "1"}}, {{"t", "0.6"}}}, {"dropout"}), 1.0);
+  EXPECT_NE(p.sequence[99], p.sequence[90]);    // streaming at 90 Hz before (t < 0.2 s)
   EXPECT_EQ(p.sequence[299], p.sequence[100]);  // nothing from 0.2 s to 0.6 s
   EXPECT_NE(p.sequence[300], p.sequence[299]);  // the link is back at 0.6 s
   EXPECT_NE(p.sequence[400], p.sequence[300]);

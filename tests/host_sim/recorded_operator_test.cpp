@@ -52,10 +52,10 @@ TEST(RecordedOperator, CoreReportsLinkLost_DuringARecordedDropout) {
 TEST(RecordedOperator, PressEngagesTheArm_WhenItsReleaseHasTheSameT) {
   // GIVEN a right grip pressed and released at the same t (a momentary click)
   const std::string dir = fresh_dir("tie_press");
-  const std::string rec = write_file(dir + "/rec.csv",
-                                     csv_text({{{"t", "0"}},
-                                               {{"t", "0.5"}, {"right_grip", "1"}},
-                                               {{"t", "0.5"}, {"right_grip", "0"}}}));
+  const std::string rec =
+      write_file(dir + "/rec.csv", csv_text({{{"t", "0"}},
+                                             {{"t", "0.5"}, {"right_grip", "1"}},
+                                             {{"t", "0.5"}, {"right_grip", "0"}}}));
   // WHEN host_sim plays it
   const AppRun r = run({"--operator", rec, "--seconds", "1", "--out", dir + "/out"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -68,8 +68,7 @@ TEST(RecordedOperator, PressEngagesTheArm_WhenItsReleaseHasTheSameT) {
 TEST(RecordedOperator, Exit2WithLine_WhenLastRowSetsARunBeyondTheCap) {
   const std::string dir = fresh_dir("huge_t");
   for (const char* t : {"1e6", "1e300"}) {
-    const std::string rec =
-        write_file(dir + "/rec.csv", csv_text({{{"t", "0"}}, {{"t", t}}}));
+    const std::string rec = write_file(dir + "/rec.csv", csv_text({{{"t", "0"}}, {{"t", t}}}));
     expect_bad({"--operator", rec, "--out", dir + "/out"}, "rec.csv:3: column 't'");
   }
 }

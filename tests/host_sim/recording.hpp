@@ -26,7 +26,7 @@ inline std::string csv_text(const std::vector<Row>& rows,
   std::vector<std::string> cols = operator_csv_columns();
   cols.insert(cols.end(), extra.begin(), extra.end());
   const std::map<std::string, std::string> still{
-      {"head_qw", "1"}, {"left_qw", "1"},    {"right_qw", "1"},  {"head_py", "1.6"},
+      {"head_qw", "1"},   {"left_qw", "1"},    {"right_qw", "1"},   {"head_py", "1.6"},
       {"left_py", "1.1"}, {"right_py", "1.1"}, {"left_px", "-0.2"}, {"right_px", "0.2"}};
   std::ostringstream s;
   for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -38,7 +38,9 @@ inline std::string csv_text(const std::vector<Row>& rows,
       const auto set = r.find(cols[i]);
       const auto base = still.find(cols[i]);
       s << (i != 0 ? "," : "")
-        << (set != r.end() ? set->second : base != still.end() ? base->second : "0");
+        << (set != r.end()        ? set->second
+            : base != still.end() ? base->second
+                                  : "0");
     }
     s << "\n";
   }
