@@ -56,10 +56,18 @@ std::string num_text(T v) {
   return {buf.data(), r.ptr};
 }
 
+/// "column 'COLUMN' WHAT 'CELL'": a message about one field.
+std::string column_message(const std::string& column, std::string_view what,
+                           const std::string& cell) {
+  std::string e = "column '";
+  e.append(column).append("' ").append(what).append(" '").append(cell).append("'");
+  return e;
+}
+
 /// `x` as the packet carries it (binary32, rounded to nearest) within [lo, hi]: the
 /// decoder's own check, so a value passes here exactly when it would pass on the wire.
 bool in_wire_range(double x, float lo, float hi) {
-  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  constexpr auto kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
   if (!(x >= -kFloatMax && x <= kFloatMax)) {
     return false;
   }
@@ -83,7 +91,9 @@ std::string check_ranges(const std::map<std::string, double>& v,
                          const std::map<std::string, std::string>& cells) {
   using protocol::kMaxPositionM;
   using protocol::kMaxQuatComponent;
-  for (const auto& [c, x] : v) {
+  for (const auto& entry : v) {
+    const std::string& c = entry.first;
+    const double x = entry.second;
     const std::string& cell = cells.at(c);
     const auto ends_with = [&c](std::string_view suffix) {
       return c.size() >= suffix.size() &&
@@ -107,7 +117,7 @@ std::string check_ranges(const std::map<std::string, double>& v,
     } else if (ends_with("_pad_x") || ends_with("_pad_y")) {
       e = wire(-1.0F, 1.0F, "it must be");
     } else if (x != 0.0 && x != 1.0) {  // menu, pad_press, dropout
-      e = "column '" + c + "' must be 0 or 1, got '" + cell + "'";
+      e = column_message(c, "must be 0 or 1, got", cell);
     }
     if (!e.empty()) {
       return e;
@@ -158,8 +168,10 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
       for (std::size_t i = 0; i < cells.size(); ++i) {
         const auto [at, inserted] = index.emplace(cells[i], i);
         if (!inserted) {
-          return fail("column '" + cells[i] + "' appears twice (fields " +
-                      std::to_string(at->second + 1) + " and " + std::to_string(i + 1) + ")");
+          std::string e = "column '";
+          e.append(cells[i]).append("' appears twice (fields ");
+          e.append(std::to_string(at->second + 1)).append(" and ").append(std::to_string(i + 1));
+          return fail(e.append(")"));
         }
       }
       for (const std::string& c : columns) {
@@ -187,9 +199,9 @@ CsvLoad parse_operator_csv(const std::string& text, const std::string& name) {
         case NumberParse::kOk:
           break;
         case NumberParse::kNotANumber:
-          return fail("column '" + c + "' is not a number: '" + cell + "'");
+          return fail(column_message(c, "is not a number:", cell));
         case NumberParse::kNotFinite:
-          return fail("column '" + c + "' must be a finite number, got '" + cell + "'");
+          return fail(column_message(c, "must be a finite number, got", cell));
       }
       v[c] = x;
       cell_of[c] = cell;

@@ -10,13 +10,13 @@ teleop_add_test(test_host_sim SOURCES
   csv_operator_validation_test.cpp
   recorded_operator_test.cpp
   output_errors_test.cpp
-  lsan_suppressions.cpp
+  render_caches_env.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
   scenes_test.cpp
   determinism_test.cpp
-  lsan_suppressions.cpp
+  render_caches_env.cpp
   LIBS teleop_host_sim)
 
 # The real executable on a bad argument: one line on stderr, exit code 2.
