@@ -68,9 +68,23 @@ class ProgressBar {
   bool enabled_;
   std::chrono::steady_clock::time_point last_{};
 };
+
+int run_program(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 }  // namespace
 
 int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const int code = run_program(args, out, err);
+  // What went to `out` (help, lists, the summary) is an output like the files: a full disk
+  // or a closed pipe under it is an error, not a silent success.
+  if (!out.flush() && code == 0) {
+    err << "host_sim: cannot write the standard output\n";
+    return 1;
+  }
+  return code;
+}
+
+namespace {
+int run_program(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const CliParse parsed = parse_cli(args);
   if (!parsed.ok()) {
     err << "host_sim: " << parsed.error << "\n";
@@ -173,5 +187,6 @@ int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   out << "  outputs        " << dir << "{log.csv,measures.json,topdown.png,gui.png}\n";
   return 0;
 }
+}  // namespace
 
 }  // namespace teleop::host_sim

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
+#include "host_sim/app.hpp"
 #include "tests/host_sim/app_run.hpp"
 #include "tests/host_sim/recording.hpp"
 
@@ -60,6 +62,17 @@ TEST(OutputErrors, Exit1NamingTheDirectory_WhenTheOutputDirectoryIsAFile) {
     EXPECT_NE(r.err.find("'" + out + "'"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
   }
+}
+
+TEST(OutputErrors, Exit1_WhenTheStandardOutputCannotBeWritten) {
+  // GIVEN an output stream that fails every write (as stdout on a full disk does)
+  std::ostream broken(nullptr);
+  std::ostringstream err;
+  // WHEN host_sim prints its help there
+  const int code = run_app({"--help"}, broken, err);
+  // THEN the failure is reported, not hidden behind exit code 0
+  EXPECT_EQ(code, 1);
+  EXPECT_EQ(err.str(), "host_sim: cannot write the standard output\n");
 }
 
 }  // namespace
