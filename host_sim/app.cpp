@@ -69,21 +69,7 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_{};
 };
 
-int run_program(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-}  // namespace
-
-int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const int code = run_program(args, out, err);
-  // What went to `out` (help, lists, the summary) is an output like the files: a full disk
-  // or a closed pipe under it is an error, not a silent success.
-  if (!out.flush() && code == 0) {
-    err << "host_sim: cannot write the standard output\n";
-    return 1;
-  }
-  return code;
-}
-
-namespace {
+/// The program; run_app() adds the check that `out` took everything.
 int run_program(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const CliParse parsed = parse_cli(args);
   if (!parsed.ok()) {
@@ -188,5 +174,16 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
   return 0;
 }
 }  // namespace
+
+int run_app(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const int code = run_program(args, out, err);
+  // What went to `out` (help, lists, the summary) is an output like the files: a full disk
+  // or a closed pipe under it is an error, not a silent success.
+  if (!out.flush() && code == 0) {
+    err << "host_sim: cannot write the standard output\n";
+    return 1;
+  }
+  return code;
+}
 
 }  // namespace teleop::host_sim
