@@ -21,6 +21,7 @@ add_library(teleop_host_sim_world STATIC
   simulation.cpp
   tick_log.cpp
   run_report.cpp
+  output_file.cpp
   cli.cpp
 )
 # Box2D is a system header: its warnings are not ours.
@@ -30,13 +31,19 @@ target_link_libraries(teleop_host_sim_world PUBLIC teleop_firmware teleop_hal ${
 if(TELEOP_BUILD_HOST_SIM)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+  # fontconfig: only to free its caches at exit (cairo's text uses it).
+  pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
   add_library(teleop_host_sim STATIC
     render_topdown.cpp
     render_gui.cpp
+    render_png.cpp
     app.cpp
   )
-  target_include_directories(teleop_host_sim SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS})
-  target_link_libraries(teleop_host_sim PUBLIC teleop_host_sim_world ${CAIRO_LINK_LIBRARIES})
+  # cairo and fontconfig are system headers: their warnings are not ours.
+  target_include_directories(teleop_host_sim SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS}
+                             ${FONTCONFIG_INCLUDE_DIRS})
+  target_link_libraries(teleop_host_sim PUBLIC teleop_host_sim_world ${CAIRO_LINK_LIBRARIES}
+                        ${FONTCONFIG_LINK_LIBRARIES})
 
   add_executable(host_sim main.cpp)
   target_link_libraries(host_sim PRIVATE teleop_host_sim)
