@@ -13,13 +13,23 @@ namespace teleop::host_sim {
 struct SimHal {
   Simulation& sim;
 
+  std::uint64_t now_ns() const {
+    return sim.stage_clock_ != nullptr
+               ? sim.stage_clock_->now_ns()
+               : static_cast<std::uint64_t>(std::llround(sim.t_s_ * 1e9));
+  }
+
   void read_input(io::OperatorInput<double>& in) {
+    sim.stages_.tick_start_ns = now_ns();
+    sim.stages_.input_rx_ns = sim.stage_clock_ != nullptr ? sim.stage_clock_->input_rx_ns()
+                                                          : sim.stages_.tick_start_ns;
     const Observation obs{sim.t_s_, sim.plant_.get(), sim.objects_.get(), &sim.status_};
     sim.op_->sample(obs, sim.input_);
     in = sim.input_;
   }
   void read_state(io::RobotState<double>& st) { st = sim.plant_->state(); }
   void write_command(const io::Command<double>& c) {
+    sim.stages_.command_ns = now_ns();
     // The robot moves for one period; the objects follow the grippers and the base.
     const double t_next = static_cast<double>(sim.ticks_ + 1) * sim.dt_s_;
     sim.plant_->step(c, sim.dt_s_, t_next);
@@ -30,7 +40,9 @@ struct SimHal {
   void log_record(const io::TickRecord<double>& r) {
     sim.measures_.add(r);
     if (sim.log_ != nullptr) {
-      sim.log_->write(static_cast<double>(sim.ticks_) * sim.dt_s_, r, sim.plant_->state(),
+      io::TickRecord<double> stamped = r;
+      stamped.stages = sim.stages_;
+      sim.log_->write(static_cast<double>(sim.ticks_) * sim.dt_s_, stamped, sim.plant_->state(),
                       sim.errors().total());
     }
   }

@@ -17,6 +17,16 @@
 
 namespace teleop::host_sim {
 
+/// Where the stage times of each tick's record come from (io::StageTimes): the onboard
+/// program's clock and link. Without one, all three are the tick's simulated time.
+class StageClock {
+ public:
+  virtual ~StageClock() = default;
+  virtual std::uint64_t now_ns() const = 0;
+  /// When the input the tick uses was received.
+  virtual std::uint64_t input_rx_ns() const = 0;
+};
+
 struct RunOptions {
   double seconds = 0.0;        ///< run length cap [s]; 0 = the scene's max_seconds
   std::uint32_t seed = 1;      ///< object placement jitter and operator randomness
@@ -32,6 +42,9 @@ class Simulation {
 
   /// Writes every tick to `log` from now on (not owned; nullptr stops logging).
   void set_log(TickLog* log) { log_ = log; }
+  /// Takes each tick's stage times from `clock` from now on (not owned; nullptr: the
+  /// simulated time).
+  void set_stage_clock(const StageClock* clock) { stage_clock_ = clock; }
   /// One tick. Returns false when the run is over (time cap, or done and settled).
   bool step();
   /// Runs to the end; `on_tick` (may be empty) is called after every tick with t [s].
@@ -69,6 +82,8 @@ class Simulation {
   io::Status<double> status_{};
   io::Command<double> last_command_{};
   TickLog* log_ = nullptr;
+  const StageClock* stage_clock_ = nullptr;
+  io::StageTimes stages_{};
   std::uint64_t ticks_ = 0;
   double t_s_ = 0.0;
   bool success_ = false;

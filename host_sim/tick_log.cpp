@@ -21,6 +21,12 @@ void put(std::string& row, double v, int precision = 6) {
   row.append(buf.data(), r.ptr);
   row.push_back(',');
 }
+void put_u64(std::string& row, std::uint64_t v) {
+  std::array<char, 24> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  row.append(buf.data(), r.ptr);
+  row.push_back(',');
+}
 void put_int(std::string& row, long long v) {
   std::array<char, 24> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
@@ -38,7 +44,7 @@ std::string TickLog::header() {
   }
   h += ",left_gripper,right_gripper,torso_z,base_vx,base_vy,base_wz,base_x,base_y,base_yaw,"
        "left_engaged,right_engaged,left_extension,right_extension,damping,min_obstacle_m,"
-       "input_lost,active,limits_hit,errors";
+       "input_lost,active,limits_hit,errors,tick_start_ns,input_rx_ns,command_ns";
   return h;
 }
 
@@ -114,6 +120,9 @@ void TickLog::write(double t_s, const io::TickRecord<double>& rec, const io::Rob
   put_int(row_, rec.active);
   put_int(row_, rec.limits_hit);
   put_int(row_, errors);
+  put_u64(row_, rec.stages.tick_start_ns);
+  put_u64(row_, rec.stages.input_rx_ns);
+  put_u64(row_, rec.stages.command_ns);
   row_.back() = '\n';
   if (std::fwrite(row_.data(), 1, row_.size(), file_) != row_.size()) {
     fail(errno);

@@ -19,6 +19,16 @@ enum ActiveFlag : std::uint32_t {
   kActiveBase = 1U << 4,
 };
 
+/// When the platform ran the stages of the tick [ns, the platform's monotonic clock]. The
+/// core never reads a clock: it leaves these 0 and the HAL that logs the record fills them
+/// (the onboard program from CLOCK_MONOTONIC, host_sim from its simulated time), so that
+/// jitter and latency can be read from the log.
+struct StageTimes {
+  std::uint64_t tick_start_ns = 0;  ///< the tick began (the input was read)
+  std::uint64_t input_rx_ns = 0;    ///< the input used was received from the network
+  std::uint64_t command_ns = 0;     ///< the command was handed to the robot
+};
+
 template <class S>
 struct TickRecord {
   std::uint32_t tick = 0;
@@ -31,6 +41,7 @@ struct TickRecord {
   S min_obstacle_m = S(0);        ///< nearest scan return from the footprint [m]
   std::uint32_t limits_hit = 0;   ///< LimitFlag bits
   std::uint32_t input_flags = 0;  ///< InputFlag bits
+  StageTimes stages;              ///< filled by the platform, not the core
 };
 
 }  // namespace teleop::io

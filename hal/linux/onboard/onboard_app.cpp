@@ -159,6 +159,8 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   const auto period_ns = static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
   TickTimer timer(o.clock, period_ns);
   const auto loop = std::make_unique<OnboardLoop<Link>>(*link, *robot, timer);
+  const LinkStageClock<Link> stage_clock(*link, timer);
+  robot->set_stage_clock(&stage_clock);
   const SignalScope signals;  // before the first line: a test may signal right after it
   out << "teleop_onboard: listening on " << o.listen_address << ":" << link->local_port() << " ("
       << (o.clock == ClockMode::kSim ? "sim" : "wall") << " clock, "

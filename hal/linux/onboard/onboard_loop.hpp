@@ -12,6 +12,7 @@
 #include "hal/linux/onboard/latency_stats.hpp"
 #include "hal/linux/onboard/robot_side.hpp"
 #include "hal/linux/onboard/tick_timer.hpp"
+#include "host_sim/simulation.hpp"
 
 namespace teleop::onboard {
 
@@ -28,6 +29,21 @@ struct LoopReport {
   std::uint64_t overruns = 0;
   LatencyStats jitter;   ///< tick start minus its deadline
   LatencyStats latency;  ///< command written minus the receive time of a new input
+};
+
+/// The stage times of the log: the loop's clock, and the receive time of the link's input.
+template <class Link>
+class LinkStageClock final : public host_sim::StageClock {
+ public:
+  LinkStageClock(const Link& link, const TickTimer& timer) noexcept : link_(link), timer_(timer) {}
+  std::uint64_t now_ns() const override { return timer_.now_ns(); }
+  std::uint64_t input_rx_ns() const override {
+    return link_.has_input() ? link_.latest_rx_ns() : 0;
+  }
+
+ private:
+  const Link& link_;
+  const TickTimer& timer_;
 };
 
 template <class Link>

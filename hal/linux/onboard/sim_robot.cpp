@@ -59,8 +59,14 @@ class SimRobot final : public SimRobotView {
   }
   double period_s() const override { return sim_.controller().period_s(); }
   const host_sim::Simulation& simulation() const override { return sim_; }
+  void set_stage_clock(const host_sim::StageClock* clock) override {
+    sim_.set_stage_clock(clock);
+  }
 
   std::string finish(const std::string& extra_json) override {
+    if (!log_.close()) {
+      return log_.error();
+    }
     std::string report = host_sim::measures_json(sim_, info_);
     const std::size_t close = report.rfind('}');
     if (!extra_json.empty() && close != std::string::npos) {

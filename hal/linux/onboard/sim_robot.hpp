@@ -12,7 +12,8 @@
 
 namespace teleop::host_sim {
 class Simulation;
-}
+class StageClock;
+}  // namespace teleop::host_sim
 
 namespace teleop::onboard {
 
@@ -31,6 +32,8 @@ class SimRobotView : public RobotSide {
  public:
   /// The run: plant, objects, measures, the scene's success.
   virtual const host_sim::Simulation& simulation() const = 0;
+  /// Where the log's stage times come from (not owned; the loop's clock and link).
+  virtual void set_stage_clock(const host_sim::StageClock* clock) = 0;
 };
 
 /// Builds the simulated robot. On a problem (unknown scene or profile, output directory)
