@@ -311,6 +311,37 @@ TEST(UdpOperatorLink, RobotRestart_OldBindingRefused_OperatorRebinds) {
   EXPECT_EQ(after.poll_input(7 * kMs), 1U);
 }
 
+TEST(UdpOperatorLink, RetiredTableFull_LinkRotatesTheNonce_CurrentOperatorRebinds) {
+  Link link;
+  ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
+  std::uint64_t t = 0;
+  // kRetiredSessions + 1 operator restarts in a row, each one handshaking and sending.
+  for (std::uint64_t s = 1; s <= protocol::kRetiredSessions + 1; ++s) {
+    Operator vr(0xC0DE0000ULL + s);
+    vr.send(t, link.local_port());
+    (void)link.poll_input(t);
+    (void)link.send_status(some_status(1), t);
+    ASSERT_EQ(vr.receive_status(t), protocol::StatusVerdict::kRebound) << s;
+    t += 200 * kMs;  // past the answer period
+    vr.send(t, link.local_port());
+    ASSERT_EQ(link.poll_input(t), 1U) << s;
+    if (s == protocol::kRetiredSessions + 1) {
+      // The table filled with this session's arrival: the link rotated at once.
+      EXPECT_EQ(link.counters().nonce_rotations, 1U);
+      EXPECT_NE(link.robot_nonce(), kRobotNonce);
+      EXPECT_NE(link.robot_nonce(), 0U);
+      // The current operator learns the new nonce from the next status and goes on.
+      ASSERT_EQ(link.send_status(some_status(2), t), LinkStatus::kOk);
+      EXPECT_EQ(vr.receive_status(t), protocol::StatusVerdict::kRebound);
+      EXPECT_EQ(vr.sender().robot_nonce(), link.robot_nonce());
+      vr.send(t + kMs, link.local_port());
+      EXPECT_EQ(link.poll_input(t + kMs), 1U);
+      EXPECT_EQ(link.operator_session(), 0xC0DE0000ULL + s);
+    }
+    t += 200 * kMs;
+  }
+}
+
 TEST(UdpOperatorLink, OversizeEncodeErrorAndBoundedPoll) {
   UdpLinkConfig c = loopback_config();
   c.max_datagrams_per_poll = 2;
