@@ -63,7 +63,10 @@ constexpr const char* to_string(Verdict v) noexcept {
 /// Limits of the guard.
 struct GuardConfig {
   /// Tag verifications per tick (between begin_tick() calls): bounds a flood's CPU cost.
-  std::uint32_t max_tag_checks_per_tick = 64;
+  /// As many as the Linux link drains per tick (256), about 400 µs of HMAC in a 2 ms tick:
+  /// a flood of well-formed forgeries must exceed what one tick receives to crowd the real
+  /// operator out, and then it costs the same bounded work.
+  std::uint32_t max_tag_checks_per_tick = 256;
   /// Oldest packet accepted by the freshness estimate [ns].
   std::uint64_t max_age_ns = 100'000'000;
   /// How fast the freshness baseline may creep up [ppm of elapsed time].

@@ -31,8 +31,9 @@ TEST(LinkEndToEnd, Lossless_AcceptsEveryPacketAndSucceeds) {
   EXPECT_EQ(r.losses, 0U);
 }
 
-/// 100 datagrams per tick besides the real traffic: half garbage, half forged packets with
-/// a well-formed header bound to the robot's nonce and a random tag (each costs a tag check).
+/// 150 datagrams per tick ahead of the real traffic: 50 of garbage and 100 forged packets
+/// with a well-formed header bound to the robot's nonce and a random tag, each costing a tag
+/// check (a headset sends under 2 per tick).
 class Flood final : public FaultModel {
  public:
   explicit Flood(std::uint64_t real_packet) : template_(real_packet) {}
@@ -44,8 +45,8 @@ class Flood final : public FaultModel {
     (void)send;
   }
   void before_tick(std::uint64_t /*k*/, const Send& send) override {
-    for (int i = 0; i < 100; ++i) {
-      if (i % 2 == 0 || shape_.empty()) {
+    for (int i = 0; i < 150; ++i) {
+      if (i % 3 == 0 || shape_.empty()) {
         Bytes g(1 + bytes_(rng_) % 200);
         for (auto& x : g) {
           x = static_cast<std::uint8_t>(bytes_(rng_));
@@ -77,7 +78,7 @@ class Flood final : public FaultModel {
   std::uniform_int_distribution<unsigned> bytes_{0, 255};
 };
 
-TEST(LinkEndToEnd, FloodAtHundredTimesTheRate_DoesNotStarveTheOperator) {
+TEST(LinkEndToEnd, FloodOfAHundredForgeriesPerTick_DoesNotStarveTheOperator) {
   LinkRig rig(kScene, 4.0);  // 2000 ticks, 200 000 flood datagrams
   Flood net(0);
   const RigResult r = rig.run(net);
