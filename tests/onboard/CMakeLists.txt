@@ -5,18 +5,15 @@ if(TARGET teleop_onboard_lib)
   teleop_add_test(test_onboard SOURCES
     onboard_parts_test.cpp
     link_lossless_test.cpp
-    ../host_sim/lsan_suppressions.cpp
     LIBS teleop_onboard_lib)
   if(NOT CMAKE_CROSSCOMPILING)
     teleop_add_test(test_onboard_faults SOURCES
       link_faults_test.cpp
-      ../host_sim/lsan_suppressions.cpp
       LIBS teleop_onboard_lib)
   endif()
   if(TARGET teleop_host_sim)
     teleop_add_test(test_onboard_programs TIMEOUT 300 SOURCES
       onboard_program_test.cpp
-      ../host_sim/lsan_suppressions.cpp
       LIBS teleop_onboard_lib teleop_host_sim)
     target_compile_definitions(test_onboard_programs PRIVATE
       TELEOP_ONBOARD_EXE="$<TARGET_FILE:teleop_onboard>")

@@ -8,6 +8,7 @@
 #include "host_sim/operator.hpp"
 #if TELEOP_ONBOARD_PICTURES
 #include "host_sim/render.hpp"
+#include "host_sim/render_png.hpp"
 #endif
 #include "host_sim/run_report.hpp"
 #include "host_sim/scene.hpp"
@@ -80,8 +81,10 @@ class SimRobot final : public SimRobotView {
       return "cannot write " + dir_ + "measures.json";
     }
 #if TELEOP_ONBOARD_PICTURES
-    if (!host_sim::render_topdown(sim_, dir_ + "topdown.png") ||
-        !host_sim::render_gui(sim_, dir_ + "gui.png")) {
+    const bool drawn = host_sim::render_topdown(sim_, dir_ + "topdown.png") &&
+                       host_sim::render_gui(sim_, dir_ + "gui.png");
+    host_sim::release_render_caches();  // fontconfig's caches: nothing left at exit
+    if (!drawn) {
       return "cannot write the pictures in " + dir_;
     }
 #endif
