@@ -14,6 +14,7 @@ if(TARGET teleop_onboard_lib)
   if(TARGET teleop_host_sim)
     teleop_add_test(test_onboard_programs TIMEOUT 300 SOURCES
       onboard_program_test.cpp
+      ../host_sim/render_caches_env.cpp
       LIBS teleop_onboard_lib teleop_host_sim)
     target_compile_definitions(test_onboard_programs PRIVATE
       TELEOP_ONBOARD_EXE="$<TARGET_FILE:teleop_onboard>")

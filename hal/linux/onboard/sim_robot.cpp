@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "host_sim/controller.hpp"
 #include "host_sim/operator.hpp"
+#include "host_sim/output_file.hpp"
 #if TELEOP_ONBOARD_PICTURES
 #include "host_sim/render.hpp"
-#include "host_sim/render_png.hpp"
 #endif
 #include "host_sim/run_report.hpp"
 #include "host_sim/scene.hpp"
@@ -49,7 +48,9 @@ class SimRobot final : public SimRobotView {
 
   bool tick(const io::OperatorInput<double>& in) override {
     op_->set(in);
-    return sim_.step();
+    // A log that cannot be written ends the run (finish() reports it): the rest would be
+    // lost too.
+    return sim_.step() && log_.ok();
   }
   const io::Status<double>& status() const override { return sim_.status(); }
   bool base_stopped() const override {
@@ -74,21 +75,21 @@ class SimRobot final : public SimRobotView {
       const std::size_t last = report.find_last_not_of(" \n", close - 1);
       report.insert(last + 1, std::string(",\n").append(extra_json));
     }
-    std::ofstream json(dir_ + "measures.json", std::ios::binary);
-    json << report;
-    json.close();
-    if (!json) {
-      return "cannot write " + dir_ + "measures.json";
-    }
+    std::string failed = host_sim::write_output_file(dir_ + "measures.json", report);
 #if TELEOP_ONBOARD_PICTURES
-    const bool drawn = host_sim::render_topdown(sim_, dir_ + "topdown.png") &&
-                       host_sim::render_gui(sim_, dir_ + "gui.png");
-    host_sim::release_render_caches();  // fontconfig's caches: nothing left at exit
-    if (!drawn) {
-      return "cannot write the pictures in " + dir_;
+    const auto picture = [](const std::string& path, const std::string& png) {
+      return png.empty() ? host_sim::output_error(path, "cairo could not draw the picture")
+                         : host_sim::write_output_file(path, png);
+    };
+    if (failed.empty()) {
+      failed = picture(dir_ + "topdown.png", host_sim::topdown_png(sim_));
     }
+    if (failed.empty()) {
+      failed = picture(dir_ + "gui.png", host_sim::gui_png(sim_));
+    }
+    host_sim::release_render_caches();  // fontconfig's caches: nothing left at exit
 #endif
-    return {};
+    return failed;
   }
 
  private:
