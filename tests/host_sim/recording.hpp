@@ -4,6 +4,7 @@
 // run's log.csv read back by name.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,9 +48,11 @@ inline std::string csv_text(const std::vector<Row>& rows,
   return s.str();
 }
 
-/// A fresh directory under the test temp directory.
+/// A fresh directory under the test temp directory (the process id in its name, so that
+/// test processes run in parallel never share one).
 inline std::string fresh_dir(const std::string& name) {
-  const std::string d = testing::TempDir() + "host_sim_" + name;
+  std::string d = testing::TempDir();
+  d.append("host_sim_").append(std::to_string(::getpid())).append("_").append(name);
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
