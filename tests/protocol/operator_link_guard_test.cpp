@@ -139,9 +139,10 @@ TEST(OperatorLinkGuard, Order_FrameBeforeBudget_UnboundBeforeSession_ReplayBefor
 }
 
 TEST(OperatorLinkGuard, TagBudget_PerTick_BoundsAFlood) {
-  GuardRig rig;  // 64 per tick
+  GuardRig rig;  // the default budget
   const Packet bad = GuardRig::forged(rig.packet(kSessionA, 1, 0));
-  for (int i = 0; i < 64; ++i) {
+  const std::uint32_t budget = GuardConfig{}.max_tag_checks_per_tick;
+  for (std::uint32_t i = 0; i < budget; ++i) {
     ASSERT_EQ(rig.feed(bad, 0), Verdict::kBadTag) << i;
   }
   EXPECT_EQ(rig.feed(rig.packet(kSessionA, 1, 0), 0), Verdict::kRateLimited);
