@@ -106,9 +106,14 @@ class OperatorSender {
     if (h.peer != session_) {
       return count(StatusVerdict::kWrongPeer);
     }
+    // Session 0 is no robot's nonce; checked first, because before the first status the
+    // learned nonce is 0 too and the status would pass as the bound session's.
+    if (h.session_id == 0) {
+      return count(StatusVerdict::kOldSession);
+    }
     const bool rebind = h.session_id != robot_nonce_;
     if (rebind) {
-      if (h.session_id == 0 || is_retired(h.session_id)) {
+      if (is_retired(h.session_id)) {
         return count(StatusVerdict::kOldSession);
       }
       if (h.counter == 0) {

@@ -24,16 +24,17 @@ function(teleop_add_fuzzer name)
   set(teleop_fuzz_list "${teleop_fuzz_list}${name} ${F_MAX_LEN}\n" PARENT_SCOPE)
 endfunction()
 
-# Text inputs get room for several lines past the seeds; packets their size plus a little,
-# so truncated and over-long datagrams are explored too.
+# Text inputs get room for several lines past the seeds. A packet input is a stream of
+# datagrams (datagram_stream.hpp): room for about 10 operator packets or 7 statuses, each
+# record free to be truncated or over-long.
 teleop_add_fuzzer(fuzz_param_text MAX_LEN 1024 SOURCES fuzz_param_text.cpp)
 teleop_add_fuzzer(fuzz_operator_csv MAX_LEN 4096 SOURCES
   fuzz_operator_csv.cpp ${PROJECT_SOURCE_DIR}/host_sim/csv_operator.cpp)
-teleop_add_fuzzer(fuzz_operator_packet MAX_LEN 160 SOURCES fuzz_operator_packet.cpp)
-teleop_add_fuzzer(fuzz_status_packet MAX_LEN 652 SOURCES fuzz_status_packet.cpp)
+teleop_add_fuzzer(fuzz_operator_packet MAX_LEN 2048 SOURCES fuzz_operator_packet.cpp)
+teleop_add_fuzzer(fuzz_status_packet MAX_LEN 5120 SOURCES fuzz_status_packet.cpp)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt "${teleop_fuzz_list}")
 
-# Writes the packet and CSV seeds: make_fuzz_seeds tests/fuzz/corpus
+# Writes the packet-stream and CSV seeds: make_fuzz_seeds tests/fuzz/corpus
 add_executable(make_fuzz_seeds make_seeds.cpp ${PROJECT_SOURCE_DIR}/host_sim/csv_operator.cpp)
 target_link_libraries(make_fuzz_seeds PRIVATE teleop_firmware teleop_hal)
 target_include_directories(make_fuzz_seeds SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})

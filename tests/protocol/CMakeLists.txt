@@ -1,7 +1,7 @@
 # The window and the freshness estimate need no crypto; everything that signs or checks a
 # packet uses libsodium's HMAC (hal/linux/sodium_hmac.hpp), native builds only.
 set(protocol_sources replay_window_test.cpp freshness_test.cpp)
-if(TARGET PkgConfig::SODIUM)
+if(SODIUM_LIBRARY)
   list(APPEND protocol_sources
     operator_input_packet_test.cpp
     status_packet_test.cpp

@@ -125,6 +125,17 @@ TEST_F(SenderTest, StatusChecks_EachVerdict_OutUntouched) {
   EXPECT_EQ(got.tick, 8U);
 }
 
+// Found by fuzz_status_packet: before the first status the learned nonce is 0, so a status
+// of robot session 0 compared equal to it and was accepted without binding anything.
+TEST_F(SenderTest, RobotSessionZero_Refused_BeforeAndAfterBinding) {
+  EXPECT_EQ(accept(status(0, 1, 0), 0), StatusVerdict::kOldSession);
+  EXPECT_EQ(sender.robot_nonce(), 0U);
+  EXPECT_EQ(got.tick, 0U) << "out untouched";
+  ASSERT_EQ(accept(status(kRobotNonce, 1, 0), 0), StatusVerdict::kRebound);
+  EXPECT_EQ(accept(status(0, 2, 1 * kMs), 1 * kMs), StatusVerdict::kOldSession);
+  EXPECT_EQ(sender.robot_nonce(), kRobotNonce);
+}
+
 TEST(StatusVerdict, Names) {
   EXPECT_STREQ(to_string(StatusVerdict::kRebound), "rebound");
   EXPECT_STREQ(to_string(StatusVerdict::kWrongPeer), "wrong_peer");

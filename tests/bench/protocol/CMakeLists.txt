@@ -1,0 +1,1 @@
+teleop_add_bench(bench_link_guard SOURCES bench_link_guard.cpp)
