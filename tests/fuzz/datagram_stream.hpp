@@ -55,8 +55,8 @@ constexpr Records parse_records(std::span<const std::uint8_t> in) noexcept {
     rx_ns += std::uint64_t{protocol::get_u32(in, pos + 3)} * 1000U;
     pos += kRecordHeadBytes;
     const std::size_t size = want < in.size() - pos ? want : in.size() - pos;
-    out.at[out.count++] = Record{pos, size, rx_ns, (flags & kRecordForged) != 0,
-                                   (flags & kRecordHold) != 0};
+    out.at[out.count++] =
+        Record{pos, size, rx_ns, (flags & kRecordForged) != 0, (flags & kRecordHold) != 0};
     pos += size;
   }
   return out;

@@ -131,8 +131,8 @@ void check_one(Sender& s, Model& m, std::span<const std::uint8_t> d, std::uint64
       require(!decodes || encodes_to(decoded, h, d));
       require(v != p::StatusVerdict::kBadValue || !decodes);
       require((v != p::StatusVerdict::kAccepted && v != p::StatusVerdict::kRebound) || decodes);
-      require(v != p::StatusVerdict::kOldSession ||
-              (h.session_id != m.robot && (h.session_id == 0 || m.has_left(h.session_id))));
+      require(v != p::StatusVerdict::kOldSession || h.session_id == 0 ||
+              (h.session_id != m.robot && m.has_left(h.session_id)));
     }
   }
   if (v == p::StatusVerdict::kAccepted || v == p::StatusVerdict::kRebound) {

@@ -35,7 +35,8 @@ constexpr std::uint64_t kB = 0xB2B2B2B2B2B2B2B2ULL;
 bool write(const fs::path& path, const f::Bytes& bytes) {
   fs::create_directories(path.parent_path());
   std::ofstream file(path, std::ios::binary);
-  file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  file.write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
   return static_cast<bool>(file);
 }
 

@@ -141,8 +141,8 @@ void BM_LinkGuardFloodTick(benchmark::State& st) {
   if (c.accepted != 0 || std::uint64_t{c.bad_tag} + c.rate_limited != fed) {
     st.SkipWithError("a forgery got another verdict than bad_tag or rate_limited");
   }
-  st.counters["tag_checks"] = benchmark::Counter(static_cast<double>(c.bad_tag) /
-                                                 static_cast<double>(st.iterations()));
+  st.counters["tag_checks"] =
+      benchmark::Counter(static_cast<double>(c.bad_tag) / static_cast<double>(st.iterations()));
 }
 BENCHMARK(BM_LinkGuardFloodTick)->Unit(benchmark::kMicrosecond);
 
