@@ -38,3 +38,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.txt "${teleop_fuzz_list}")
 add_executable(make_fuzz_seeds make_seeds.cpp ${PROJECT_SOURCE_DIR}/host_sim/csv_operator.cpp)
 target_link_libraries(make_fuzz_seeds PRIVATE teleop_firmware teleop_hal)
 target_include_directories(make_fuzz_seeds SYSTEM PRIVATE ${BOX2D_INCLUDE_DIR})
+
+# Replays each committed packet seed and compares its verdicts with the scenario it was
+# written for: ctest --preset fuzz (Fuzz.SeedVerdicts).
+add_executable(fuzz_seed_verdicts seed_verdicts.cpp)
+target_link_libraries(fuzz_seed_verdicts PRIVATE teleop_firmware teleop_hal)
+add_test(NAME Fuzz.SeedVerdicts COMMAND fuzz_seed_verdicts ${CMAKE_CURRENT_SOURCE_DIR}/corpus)

@@ -9,7 +9,7 @@
 //    genuine tag, kUnbound exactly when the peer is not the current nonce, kOldSession
 //    only for a session the model retired, kSessionTableFull only when its table is full;
 //  - the payload decoder accepts a genuine frame only if encode writes exactly its bytes for
-//    the decoded value, and the guard's kBadValue is exactly the decoder's refusal;
+//    the decoded value; kBadValue only when it refuses, acceptance only when it accepts;
 //  - an accepted packet re-encodes to the same bytes, is newer than the last accepted one of
 //    its session, is not of a session retired under the current nonce, and only kAccepted
 //    writes the output;

@@ -6,7 +6,7 @@
 //    check_frame fails, kBadTag exactly when the tag is not the key's, every later verdict
 //    only on a genuine tag, kWrongPeer exactly when the status answers another session;
 //  - the payload decoder accepts a genuine frame only if encode writes exactly its bytes for
-//    the decoded value, and kBadValue is exactly the decoder's refusal;
+//    the decoded value; kBadValue only when it refuses, acceptance only when it accepts;
 //  - an accepted status re-encodes to the same bytes and is never of robot session 0 (no
 //    robot's nonce); kAccepted is newer than the last one of the bound robot session;
 //    kRebound is of a new robot session, not one of the last kRetiredRobotNonces the
