@@ -91,7 +91,7 @@ class LinkRig {
     robot_ = make_sim_robot(so, error);
     EXPECT_NE(robot_, nullptr) << error;
     timer_ = std::make_unique<TickTimer>(
-        ClockMode::kSim, static_cast<std::uint64_t>(robot_->period_s() * 1e9 + 0.5));
+        ClockMode::kSim, static_cast<std::uint64_t>(std::llround(robot_->period_s() * 1e9)));
     hal::UdpLinkConfig lc;
     lc.bind_address = "127.0.0.1";
     lc.bind_port = 0;

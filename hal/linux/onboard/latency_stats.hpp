@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 namespace teleop::onboard {
@@ -33,7 +34,7 @@ class LatencyStats {
       return 0;
     }
     const double clamped = p < 0.0 ? 0.0 : (p > 1.0 ? 1.0 : p);
-    auto rank = static_cast<std::uint64_t>(clamped * static_cast<double>(count_) + 0.5);
+    auto rank = static_cast<std::uint64_t>(std::llround(clamped * static_cast<double>(count_)));
     rank = rank < 1 ? 1 : (rank > count_ ? count_ : rank);
     std::uint64_t seen = 0;
     for (std::size_t i = 0; i < kBins; ++i) {

@@ -1,5 +1,6 @@
 #include "hal/linux/onboard/onboard_app.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -156,7 +157,7 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
     const RealtimeResult rt = enable_realtime(80);
     err << rt.warnings;
   }
-  const auto period_ns = static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
+  const auto period_ns = static_cast<std::uint64_t>(std::llround(robot->period_s() * 1e9));
   TickTimer timer(o.clock, period_ns);
   const auto loop = std::make_unique<OnboardLoop<Link>>(*link, *robot, timer);
   const LinkStageClock<Link> stage_clock(*link, timer);
@@ -164,7 +165,7 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   const SignalScope signals;  // before the first line: a test may signal right after it
   out << "teleop_onboard: listening on " << o.listen_address << ":" << link->local_port() << " ("
       << (o.clock == ClockMode::kSim ? "sim" : "wall") << " clock, "
-      << static_cast<int>(1.0 / robot->period_s() + 0.5) << " Hz)\n"
+      << std::lround(1.0 / robot->period_s()) << " Hz)\n"
       << std::flush;
 
   const auto grace_ticks = static_cast<std::uint64_t>(kStopGraceS / robot->period_s());

@@ -3,6 +3,7 @@
 #include <time.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <ostream>
 #include <random>
@@ -183,7 +184,7 @@ bool play_sim(Player& p, host_sim::CsvOperator& csv, double end_s, const SendOpt
     if (t_s > end_s - t_first_s) {
       return true;
     }
-    const auto now = static_cast<std::uint64_t>(t_s * 1e9 + 0.5);
+    const auto now = static_cast<std::uint64_t>(std::llround(t_s * 1e9));
     csv.sample(host_sim::Observation{t_s + t_first_s, nullptr, nullptr, nullptr}, in);
     if (in.sequence != last_seq || k == 0) {
       last_seq = in.sequence;

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
 #include <atomic>
 #include <filesystem>
 #include <memory>
@@ -67,7 +68,7 @@ void BM_OnboardLoop(benchmark::State& state) {
     state.SkipWithError("set-up failed");
     return;
   }
-  const auto period_ns = static_cast<std::uint64_t>(robot->period_s() * 1e9 + 0.5);
+  const auto period_ns = static_cast<std::uint64_t>(std::llround(robot->period_s() * 1e9));
   onboard::TickTimer timer(onboard::ClockMode::kWall, period_ns);
   onboard::OnboardLoop<Link> loop(*link, *robot, timer);
 
