@@ -31,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
+  fs::path d =
       fs::temp_directory_path() / ("onboard_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
@@ -62,7 +62,7 @@ class Recorder final : public host_sim::Operator {
   explicit Recorder(std::unique_ptr<host_sim::Operator> inner) : inner_(std::move(inner)) {
     const std::vector<std::string> cols = host_sim::operator_csv_columns();
     for (std::size_t i = 0; i < cols.size(); ++i) {
-      text_.append(i ? "," : "").append(cols[i]);
+      text_.append(i > 0 ? "," : "").append(cols[i]);
     }
     text_.append("\n");
   }
