@@ -150,6 +150,14 @@ inline constexpr std::array kControlParamTable{
         "the mini-map turns red below this distance from the footprint (the paper's GUI)"),
     TELEOP_PARAM_D(proximity_caution_m, "m", 0.0, 5.0,
                    "an amber caution band on the mini-map below this (our choice)"),
+    TELEOP_PARAM_D(estop_hold_s, "s", 0.02, 2.0,
+                   "both menus (Vive) or both stick clicks (Quest) held this long latch the "
+                   "e-stop; no other command holds them together"),
+    TELEOP_PARAM_D(estop_confirm_s, "s", 0.2, 5.0,
+                   "both triggers held this long, pressed after the stop's release, clear it"),
+    TELEOP_PARAM_D(guard_distance_m, "m", 0.0, 2.0,
+                   "no base translation toward a return this close to the footprint (the "
+                   "paper's code stops at 0.5 m); 0 = off"),
     TELEOP_PARAM_B(assist.base_yaw_at_head_pan_limit,
                    "assist: the base turns while the head pan is at its limit (off: the paper)"),
     TELEOP_PARAM_D(assist.head_pan_yaw_gain_per_s, "1/s", 0.0, 10.0,

@@ -93,6 +93,11 @@ struct ControlParams {
   double proximity_red_m = 0.1;      ///< red below this distance from the footprint (paper) [m]
   double proximity_caution_m = 0.3;  ///< caution below this [m]
 
+  // Safety governor (docs/safety.md).
+  double estop_hold_s = 0.2;      ///< the e-stop gesture held this long latches the stop [s]
+  double estop_confirm_s = 1.0;   ///< both triggers held this long clear a released stop [s]
+  double guard_distance_m = 0.5;  ///< no translation toward a return this close; 0: off [m]
+
   AssistOptions assist{};
 };
 

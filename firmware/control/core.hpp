@@ -11,8 +11,10 @@
 #include "firmware/control/arm_control.hpp"
 #include "firmware/control/base_control.hpp"
 #include "firmware/control/control_params.hpp"
+#include "firmware/control/estop.hpp"
 #include "firmware/control/head_control.hpp"
 #include "firmware/control/input_mapping.hpp"
+#include "firmware/control/lidar_guard.hpp"
 #include "firmware/control/link_watchdog.hpp"
 #include "firmware/control/pad_mapping.hpp"
 #include "firmware/control/robot_profile.hpp"
@@ -46,6 +48,8 @@ class Core {
                        : static_cast<std::uint32_t>(params.arm_ik_period_ticks)),
         timeout_ticks_(math::round_to_u32(params.input_timeout_s * params.tick_rate_hz)),
         watchdog_(timeout_ticks_),
+        estop_(math::round_to_u32(params.estop_hold_s * params.tick_rate_hz),
+               math::round_to_u32(params.estop_confirm_s * params.tick_rate_hz)),
         mapper_(params),
         head_tracking_(math::from_double<S>(params.tracking_jump_m)),
         hand_tracking_{head_tracking_, head_tracking_},
@@ -61,6 +65,7 @@ class Core {
                            math::from_double<S>(params.pad_saturation),
                            math::from_double<S>(params.pad_expo)},
               period_s_),
+        guard_(kSpec.base.footprint_radius_m, params.guard_distance_m),
         report_(MiniMapBuilder<S>(kSpec.base.footprint_radius_m, params.proximity_red_m,
                                   params.proximity_caution_m),
                 make_activity_thresholds(ActivityParams<S>{}, math::from_double<S>(period_s_)),
@@ -85,6 +90,11 @@ class Core {
     f.new_sample = link.new_sample;
     const MappedInput<S> m = mapper_.step(in);
 
+    // The e-stop, before anything moves: while it is not clear every block holds as on a
+    // lost link (arms pause, so each must be re-engaged after it clears).
+    f.estop = estop_.step(estop_input(in, m, f.link_alive));
+    const bool operate = f.link_alive && !f.estop.stopped;
+
     // Head (free-form). While the link is down the samples are stale: each monitor forgets
     // its reference, so the first sample after reconnection is never taken for a jump.
     if (!f.link_alive) {
@@ -93,14 +103,14 @@ class Core {
       hand_tracking_[1].forget();
     }
     f.head_tracked = head_tracking_.step(m.head);
-    f.head = head_.step(HeadIn<S>{m.head.pose.rotation, f.head_tracked && f.link_alive});
+    f.head = head_.step(HeadIn<S>{m.head.pose.rotation, f.head_tracked && operate});
 
     // Arms (free-form). With arm_ik_period_ticks = 2 the left arm solves on even ticks.
     bool extended = false;
     for (std::size_t i = 0; i < 2; ++i) {
       f.hands_tracked[i] = f.link_alive && hand_tracking_[i].step(m.hands[i].pose);
       const bool ik_tick = tick_ % ik_period_ == static_cast<std::uint32_t>(i) % ik_period_;
-      f.arms[i] = arms_[i].step(ArmIn<S>{m.hands[i], f.link_alive, f.hands_tracked[i], ik_tick});
+      f.arms[i] = arms_[i].step(ArmIn<S>{m.hands[i], operate, f.hands_tracked[i], ik_tick});
       extended = extended || f.arms[i].flags.extension;
     }
 
@@ -110,14 +120,20 @@ class Core {
     const PadDirection dir = classify_pad(right.pad, right.pad_pressed, margin_);
 
     // Torso (constrained).
-    f.torso = torso_.step(TorsoIn<S>{dir, f.link_alive && f.pads_valid, base_must_stop(f)});
+    f.torso = torso_.step(
+        TorsoIn<S>{dir, operate && f.pads_valid, base_must_stop(f) || f.estop.stopped});
 
     // Safety-aware damping: an arm extended beyond delta_arm, or the torso above
     // delta_torso in the lift-joint coordinate.
     f.damping = extended || (torso_.has_lift() && delta_torso_ < f.torso.lift_m);
 
-    // Base (constrained).
-    f.base = base_.step(base_input(m, dir, f));
+    // Base (constrained): pads, damping, the LiDAR guard, the e-stop, then the hard caps
+    // (speed, acceleration) last, the guard re-imposed by reduction only (base_control.hpp).
+    // The arms' and head's hard caps (soft joint limits, velocity) are their blocks' last
+    // step likewise, after homing, gliding and filtering.
+    const GuardCone<S> cone =
+        guard_.step(report_.minimap(state.scan), state.scan.sequence, state.base);
+    f.base = base_.step(base_input(m, dir, f, cone));
 
     Output<S> out = report_.assemble(tick_, f, m, state);
     ++tick_;
@@ -167,8 +183,22 @@ class Core {
     return !f.link_alive || timeout_ticks_ < invalid_pad_ticks_;
   }
 
-  BaseIn<S> base_input(const MappedInput<S>& m, PadDirection dir,
-                       const TickFacts<S>& f) const noexcept {
+  static EstopIn estop_input(const io::OperatorInput<S>& in, const MappedInput<S>& m,
+                             bool link_alive) noexcept {
+    const MappedHand<S>& l = m.hands[robots::kLeft];
+    const MappedHand<S>& r = m.hands[robots::kRight];
+    const bool valid = l.buttons_valid && r.buttons_valid;
+    EstopIn e;
+    e.packet = in.estop;
+    e.gesture = estop_gesture(in);
+    e.both_triggers = valid && l.trigger && r.trigger;
+    e.any_trigger = !valid || l.trigger || r.trigger;
+    e.link_alive = link_alive;
+    return e;
+  }
+
+  BaseIn<S> base_input(const MappedInput<S>& m, PadDirection dir, const TickFacts<S>& f,
+                       const GuardCone<S>& cone) const noexcept {
     const MappedHand<S>& left = m.hands[robots::kLeft];
     BaseIn<S> bi;
     bi.left_pad = left.pad;
@@ -178,6 +208,8 @@ class Core {
     bi.damping = f.damping;
     bi.stop = base_must_stop(f);
     bi.hold = !f.pads_valid;
+    bi.estop = f.estop.stopped;
+    bi.guard = cone;
     if (params_.assist.base_yaw_at_head_pan_limit && (f.head.limits & io::kLimitHeadPan) != 0U) {
       // Turn toward where the operator looks: the pan the head cannot follow.
       const S pan = f.head.pan_unclamped_rad;
@@ -191,6 +223,7 @@ class Core {
   std::uint32_t ik_period_;      ///< ticks per IK tick of each arm
   std::uint32_t timeout_ticks_;  ///< ticks without a new sample before the link is lost
   LinkWatchdog watchdog_;
+  Estop estop_;
   InputMapper<S> mapper_;
   TrackingMonitor<S> head_tracking_;
   std::array<TrackingMonitor<S>, 2> hand_tracking_;
@@ -198,6 +231,7 @@ class Core {
   std::array<ArmController<S, Ik>, 2> arms_;
   TorsoController<S> torso_;
   BaseController<S> base_;
+  LidarGuard<S> guard_;
   TickReport<S> report_;
   S margin_, delta_torso_, pan_yaw_gain_, pan_lo_, pan_hi_;
 

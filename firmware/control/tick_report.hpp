@@ -11,6 +11,7 @@
 #include "firmware/control/arm_control.hpp"
 #include "firmware/control/base_control.hpp"
 #include "firmware/control/countdown.hpp"
+#include "firmware/control/estop.hpp"
 #include "firmware/control/hand_speed.hpp"
 #include "firmware/control/head_control.hpp"
 #include "firmware/control/input_mapping.hpp"
@@ -43,6 +44,7 @@ struct TickFacts {
   std::array<ArmOut<S>, 2> arms{};
   TorsoOut<S> torso;
   bool damping = false;
+  EstopOut estop;
   BaseOut<S> base;
 };
 
@@ -60,6 +62,11 @@ class TickReport {
         countdown_(countdown),
         torso_lo_(torso_lo),
         torso_range_(torso_hi - torso_lo) {}
+
+  /// The mini-map of `scan` (built once per scan; the guard reads it before the base).
+  const io::MiniMap<S>& minimap(const io::RangeScan<S>& scan) noexcept {
+    return minimap_.step(scan);
+  }
 
   /// The first tick's previous command: the measured state, so nothing counts as moved.
   void reset(const io::Command<S>& previous) noexcept { prev_command_ = previous; }
@@ -100,6 +107,8 @@ class TickReport {
     s.remaining_s = countdown_.remaining_s(tick);
     s.limits_hit = limits;
     s.input_flags = inputs;
+    s.estop = f.estop.state;
+    s.guard_active = f.base.guard_active;
 
     io::TickRecord<S>& r = out.record;
     r.tick = tick;
@@ -137,6 +146,7 @@ class TickReport {
     bits |= m.head.valid ? 0U : static_cast<std::uint32_t>(io::kInputInvalidHead);
     bits |= f.head_tracked ? 0U : static_cast<std::uint32_t>(io::kInputTrackingLostHead);
     bits |= f.pads_valid ? 0U : static_cast<std::uint32_t>(io::kInputInvalidPads);
+    bits |= f.estop.stopped ? static_cast<std::uint32_t>(io::kInputEstop) : 0U;
     for (std::size_t i = 0; i < 2; ++i) {
       // A hand's health is judged only while the link is alive (otherwise it is not read).
       if (f.link_alive) {

@@ -30,6 +30,7 @@ enum LimitFlag : std::uint32_t {
   kLimitTorso = 1U << 8,           ///< torso target clamped at T_min or T_max
   kLimitBaseSpeed = 1U << 9,       ///< base twist saturated (speed or acceleration)
   kLimitJointVelocity = 1U << 10,  ///< a joint command was rate limited
+  kLimitBaseGuard = 1U << 11,      ///< the LiDAR guard removed translation toward an obstacle
 };
 
 /// Input health flags (bitmask in Status::input_flags and TickRecord::input_flags).
@@ -42,6 +43,7 @@ enum InputFlag : std::uint32_t {
   kInputTrackingLostLeft = 1U << 5,  ///< untracked or jumped: arm held, re-engage needed
   kInputTrackingLostRight = 1U << 6,
   kInputTrackingLostHead = 1U << 7,
+  kInputEstop = 1U << 8,  ///< the e-stop is latched or awaiting confirmation (Status::estop)
 };
 
 /// The e-stop as the GUI shows it (Status::estop). docs/safety.md.

@@ -23,6 +23,9 @@ teleop_add_test(test_control EMBEDDED SOURCES
   blocks/pad_mapping_test.cpp
   blocks/tracking_monitor_test.cpp
   blocks/link_watchdog_test.cpp
+  blocks/estop_test.cpp
+  blocks/guard_cone_test.cpp
+  blocks/lidar_guard_test.cpp
   blocks/hand_speed_test.cpp
   blocks/countdown_test.cpp)
 target_compile_definitions(test_control PRIVATE

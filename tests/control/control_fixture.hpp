@@ -8,6 +8,7 @@
 
 #include "firmware/control/core.hpp"
 #include "firmware/profiles/profiles.hpp"
+#include "tests/support/clear_scan.hpp"
 #include "tests/support/test_scale.hpp"
 
 namespace teleop::control::testing {
@@ -26,7 +27,7 @@ io::RobotState<S> initial_state(double lift_m = 0.0) {
     st.gripper_opening_m[i] = math::from_double<S>(Profile::kSpec.gripper.max_opening_m);
   }
   st.torso_lift_m = math::from_double<S>(lift_m);
-  st.scan.range_max_m = math::from_double<S>(10.0);
+  test_support::fill_clear_scan(st.scan);
   return st;
 }
 

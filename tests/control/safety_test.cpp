@@ -167,7 +167,8 @@ TEST(Status, MiniMapWithoutAScanSaysSo_NotClearAndNotZeroMetres) {
   // GIVEN a robot state with no rays in the scan THEN the distance is unknown: -1 with
   // kNoScan, so neither the GUI shows "clear" nor the measures count a contact.
   Loop<double> loop(0.0);
-  ASSERT_EQ(loop.state.scan.count, 0);
+  loop.state.scan = {};
+  loop.state.scan.range_max_m = 10.0;
   auto out = loop.tick();
   EXPECT_EQ(out.status.minimap.proximity, io::Proximity::kNoScan);
   EXPECT_EQ(out.status.minimap.min_distance_m, -1.0);

@@ -11,6 +11,7 @@
 #include "firmware/io/robot_state.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/profiles/profiles.hpp"
+#include "tests/support/clear_scan.hpp"
 
 namespace teleop::targets {
 
@@ -33,7 +34,7 @@ io::RobotState<S> trace_initial_state() noexcept {
     }
     st.gripper_opening_m[i] = math::from_double<S>(Profile::kSpec.gripper.max_opening_m);
   }
-  st.scan.range_max_m = math::from_double<S>(10.0);
+  test_support::fill_clear_scan(st.scan);
   return st;
 }
 

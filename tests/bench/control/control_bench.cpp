@@ -8,6 +8,7 @@
 #include "firmware/control/core.hpp"
 #include "firmware/math/fixed_point.hpp"
 #include "firmware/profiles/profiles.hpp"
+#include "tests/support/clear_scan.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ void BM_Tick(benchmark::State& bs) {
       st.arm_q_rad[i][j] = math::from_double<S>(Profile::kSpec.home_q_rad[i][j]);
     }
   }
-  st.scan.range_max_m = S(10);
+  test_support::fill_clear_scan(st.scan);
   in.head.tracked = true;
   in.head.pose.position_m = {S(0), math::from_double<S>(1.6), S(0)};
   const double side_x[2] = {-0.2, 0.2};
