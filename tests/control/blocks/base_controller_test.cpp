@@ -282,6 +282,119 @@ TEST(BaseController, OverRandomInputsSpeedingUpIsRateLimitedAndSpeedsStayInsideT
   }
 }
 
+TEST(BaseController, EstopBrakesEveryAxisAtTheDecelerationLimit_NotFaster_ToZero) {
+  BaseController<double> b = tiago_base();
+  BaseIn<double> in = left(0.0, 1.0);
+  in.right_pad = PadDirection::kLeft;
+  in.right_x = -1.0;
+  run(b, in, 300);  // full speed ahead, full yaw left
+  ASSERT_EQ(b.command().vx_mps, 0.25);
+  ASSERT_EQ(b.command().wz_radps, 0.5);
+  in.estop = true;  // the operator keeps the pads pressed: the stop wins
+  for (int k = 1; k <= 256; ++k) {
+    const io::BaseTwist<double> t = b.step(in).twist;
+    ASSERT_EQ(t.vx_mps, std::max(0.0, 0.25 - k * kDv)) << "tick " << k;
+    ASSERT_EQ(t.wz_radps, std::max(0.0, 0.5 - k * kDw)) << "tick " << k;
+  }
+  EXPECT_EQ(b.command().vx_mps, 0.0);
+  EXPECT_EQ(run(b, in, 100).twist.vx_mps, 0.0);
+}
+
+TEST(BaseController, EstopDuringHoldBrakesToo) {
+  BaseController<double> b = tiago_base();
+  run(b, left(0.0, 1.0), 300);
+  BaseIn<double> in;
+  in.hold = true;
+  in.estop = true;
+  EXPECT_EQ(b.step(in).twist.vx_mps, 0.25 - kDv);
+}
+
+TEST(BaseController, GuardRemovesTheComponentTowardAReturn_AtOnce_AndFlagsIt) {
+  BaseController<double> b = tiago_base();
+  run(b, left(-1.0, 1.0), 400);  // forward-left at full speed
+  const double vx = b.command().vx_mps;
+  ASSERT_GT(b.command().vy_mps, 0.1);
+  BaseIn<double> in = left(-1.0, 1.0);
+  in.guard.kind = GuardCone<double>::Kind::kCone;
+  in.guard.a = {0.0, 0.7};  // a return on the left
+  in.guard.b = {0.0, 0.7};
+  const BaseOut<double> out = b.step(in);
+  EXPECT_EQ(out.twist.vx_mps, vx);
+  EXPECT_NEAR(out.twist.vy_mps, 0.0, 1e-15);
+  EXPECT_TRUE(out.guard_active);
+  EXPECT_NE(out.limits & io::kLimitBaseGuard, 0U);
+  EXPECT_FALSE(b.step(left(-1.0, 1.0)).guard_active);
+}
+
+TEST(BaseController, GuardNeverLetsTheRateLimitedAxisTurnTheTwistTowardAReturn) {
+  // GIVEN full speed ahead and a return appearing ahead-left
+  BaseController<double> b = tiago_base();
+  run(b, left(0.0, 1.0), 300);
+  BaseIn<double> in = left(0.0, 1.0);
+  in.guard.kind = GuardCone<double>::Kind::kCone;
+  in.guard.a = {0.5, 0.5};
+  in.guard.b = {0.5, 0.5};
+  // THEN the projection asks for a slide to the right that vy can only ramp into; vx is cut
+  // so that the capped twist has no component toward the return on any tick
+  for (int k = 1; k <= 300; ++k) {
+    const io::BaseTwist<double> t = b.step(in).twist;
+    ASSERT_LE(t.vx_mps * 0.5 + t.vy_mps * 0.5, 1e-4) << "tick " << k;
+    ASSERT_GE(t.vy_mps, -std::min(0.25, k * kDv) - 1e-15) << "tick " << k;
+  }
+  EXPECT_GT(b.command().vx_mps, 0.1);  // sliding along the face in the end
+}
+
+TEST(BaseController, RandomGuardsEstopsAndPads_NeverBreakTheCapsOrTheGuard) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::uniform_real_distribution<double> ang(-3.2, 3.2);
+  std::uniform_int_distribution<int> pick(0, 9);
+  BaseController<double> b = tiago_base(0.002, 1.0, 2.0);
+  const double dv = kTiagoBase.max_accel_mps2 * 0.002;
+  const double dw = kTiagoBase.max_accel_wz_radps2 * 0.002;
+  io::BaseTwist<double> prev{};
+  BaseIn<double> in;
+  for (int k = 0; k < 50000; ++k) {
+    if (pick(rng) == 0) {
+      in = left(u(rng), u(rng));
+      in.right_pad = pick(rng) < 5 ? PadDirection::kLeft : PadDirection::kNone;
+      in.right_x = u(rng);
+      in.damping = pick(rng) < 3;
+      in.hold = pick(rng) == 0;
+      in.estop = pick(rng) == 0;
+      const int g = pick(rng);
+      const double ta = ang(rng);
+      const double tb = ta + 0.3 * (u(rng) + 1.2);
+      in.guard.kind = g < 3   ? GuardCone<double>::Kind::kFree
+                      : g < 9 ? GuardCone<double>::Kind::kCone
+                              : GuardCone<double>::Kind::kBlocked;
+      in.guard.a = {std::cos(ta), std::sin(ta)};
+      in.guard.b = {std::cos(tb), std::sin(tb)};
+    }
+    const io::BaseTwist<double> t = b.step(in).twist;
+    ASSERT_TRUE(in.guard.allows({t.vx_mps, t.vy_mps})) << "tick " << k;
+    const std::array<double, 3> now{t.vx_mps, t.vy_mps, t.wz_radps};
+    const std::array<double, 3> was{prev.vx_mps, prev.vy_mps, prev.wz_radps};
+    const std::array<double, 3> vmax{0.3, 0.3, 0.5};
+    const std::array<double, 3> step{dv, dv, dw};
+    for (std::size_t i = 0; i < 3; ++i) {
+      ASSERT_LE(std::abs(now[i]), vmax[i]) << "tick " << k << " axis " << i;
+      if (now[i] * was[i] < 0.0) {
+        ASSERT_LE(std::abs(now[i]), step[i] + 1e-15) << "tick " << k;
+      } else if (std::abs(now[i]) > std::abs(was[i])) {
+        ASSERT_LE(std::abs(now[i]) - std::abs(was[i]), step[i] + 1e-15) << "tick " << k;
+      }
+      if (in.estop) {  // braking, at the limit unless the guard cuts deeper
+        ASSERT_LE(std::abs(now[i]), std::abs(was[i])) << "tick " << k;
+        if (in.guard.kind == GuardCone<double>::Kind::kFree) {
+          ASSERT_GE(std::abs(now[i]), std::abs(was[i]) - step[i] - 1e-15) << "tick " << k;
+        }
+      }
+    }
+    prev = t;
+  }
+}
+
 // ---- every scalar ------------------------------------------------------------------------
 
 template <class S>

@@ -64,7 +64,11 @@ TEST(LidarGuard, AReturnJustOutsideTheGuardDistanceDoesNotCount_JustInsideDoes) 
   near.wall(0.0, kFootprint + kGuard - 0.002);
   const GuardCone<double> c = near.step();
   ASSERT_EQ(c.kind, GuardCone<double>::Kind::kCone);
-  EXPECT_EQ(c.project({0.25, 0.0}), d2({0.0, 0.0}));
+  // Straight at it: the nearest returns are the ray ahead and the one 1 deg to the right (the
+  // mini-map's nearest per 5 deg sector), so what remains is a slide of a few mm/s, outward.
+  const Vec2<double> p = c.project({0.25, 0.0});
+  EXPECT_LE(p[0], 1e-4);
+  EXPECT_LT(std::hypot(p[0], p[1]), 0.005);
   EXPECT_EQ(c.project({-0.25, 0.0}), d2({-0.25, 0.0}));
 }
 
@@ -76,7 +80,8 @@ TEST(LidarGuard, WallOnTheLeft_DrivingAlongItKeepsNearlyAllOfTheSpeed) {
   EXPECT_GT(p[0], 0.24);  // the returns just ahead on the wall take off a little
   EXPECT_LE(p[1], 0.0);   // and never toward the wall
   const Vec2<double> in = c.project({0.0, 0.25});
-  EXPECT_EQ(in, d2({0.0, 0.0}));
+  EXPECT_LE(in[1], 1e-4);
+  EXPECT_LT(std::hypot(in[0], in[1]), 0.005);
   EXPECT_EQ(c.project({0.0, -0.25}), d2({0.0, -0.25}));  // away from it
 }
 
@@ -118,7 +123,7 @@ TEST(LidarGuard, OdometryBetweenScans_MovesTheReturnsCloser) {
   rig.odom.x_m = 0.11;
   const GuardCone<double> c = rig.step();
   ASSERT_EQ(c.kind, GuardCone<double>::Kind::kCone);
-  EXPECT_EQ(c.project({0.25, 0.0}), d2({0.0, 0.0}));
+  EXPECT_LE(c.project({0.25, 0.0})[0], 1e-4);
 }
 
 TEST(LidarGuard, OdometryTurnBetweenScans_RotatesTheConeIntoTheBaseFrame) {
