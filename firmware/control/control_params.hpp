@@ -96,7 +96,7 @@ struct ControlParams {
   // Safety governor (docs/safety.md).
   double estop_hold_s = 0.2;      ///< the e-stop gesture held this long latches the stop [s]
   double estop_confirm_s = 1.0;   ///< both triggers held this long clear a released stop [s]
-  double guard_distance_m = 0.5;  ///< no translation toward a return this close; 0: off [m]
+  double guard_distance_m = 0.1;  ///< no translation toward a return this close; 0: off [m]
 
   AssistOptions assist{};
 };

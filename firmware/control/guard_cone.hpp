@@ -37,8 +37,12 @@ struct GuardCone {
   Kind kind = Kind::kFree;
   Vec2<S> a{}, b{};  ///< extreme directions toward close returns (not normalised) [m]
 
-  /// Slack on v.a, so a projected twist is not taken as outside by rounding [m^2/s].
-  static S tolerance() noexcept { return math::from_double<S>(1e-4); }
+  /// Slack on v.a for rounding only, so a projected twist is not taken as outside: a few
+  /// units of S's resolution (double 2e-15, Q16.16 1.2e-4 [m^2/s]). Any more would let the
+  /// base creep into a wall at slack / |a| per tick.
+  static S tolerance() noexcept {
+    return math::from_double<S>(8.0 * math::ScalarTraits<S>::kEpsilon);
+  }
 
   bool allows(const Vec2<S>& v) const noexcept {
     switch (kind) {

@@ -9,6 +9,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   torso_base_test.cpp
   device_assist_test.cpp
   safety_test.cpp
+  safety_governor_test.cpp
   golden_test.cpp
   property_test.cpp
   # The blocks on their own, without a Core.

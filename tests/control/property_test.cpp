@@ -5,6 +5,7 @@
 #include <random>
 
 #include "tests/control/control_fixture.hpp"
+#include "tests/support/clear_scan.hpp"
 
 namespace teleop::control {
 namespace {
@@ -80,11 +81,77 @@ class Fuzzer {
   int freeze_ = 0;
 };
 
-/// Runs `ticks` fuzzed ticks of Core<double, Profile> and counts commands outside the limits.
+/// Random scans: open space, a wall or a corner at random directions and distances around
+/// the guard distance, or none at all; each a new scan.
+class ScanFuzzer {
+ public:
+  explicit ScanFuzzer(unsigned seed) : rng_(seed) {}
+
+  void next(io::RangeScan<double>& scan) {
+    const std::uint32_t seq = scan.sequence + 1U;
+    test_support::fill_clear_scan(scan);
+    scan.sequence = seq;
+    const int kind = std::uniform_int_distribution<int>(0, 5)(rng_);
+    if (kind == 0) {
+      scan.count = 0;  // no scan
+      return;
+    }
+    const int walls = kind == 1 ? 0 : (kind < 4 ? 1 : 2);
+    const double first = uniform(-3.2, 3.2);
+    for (int w = 0; w < walls; ++w) {
+      const double normal = first + (w == 0 ? 0.0 : uniform(1.0, 2.2));
+      const double dist = uniform(0.3, 0.8);
+      for (std::size_t k = 0; k < scan.count; ++k) {
+        const double a = scan.angle_min_rad + static_cast<double>(k) * scan.angle_increment_rad;
+        const double c = std::cos(a - normal);
+        if (c > 1e-3) scan.ranges_m[k] = std::min(scan.ranges_m[k], dist / c);
+      }
+    }
+  }
+
+ private:
+  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+  std::mt19937 rng_;
+};
+
+/// Random e-stops: the packet now and then; and, once one is released, sometimes the
+/// operator's confirmation (both triggers released, then held for longer than the confirm
+/// time), so that the run does not stay stopped for good.
+class EstopFuzzer {
+ public:
+  explicit EstopFuzzer(unsigned seed) : rng_(seed) {}
+
+  void perturb(io::OperatorInput<double>& in, io::EstopState state) {
+    if (chance(0.0003)) in.estop = true;
+    if (in.estop && chance(0.01)) in.estop = false;
+    if (confirm_ == 0 && state == io::EstopState::kReleased && chance(0.002)) confirm_ = 560;
+    if (confirm_ > 0) {
+      const double v = confirm_ > 540 ? 0.0 : 1.0;
+      in.hands[0].trigger = v;
+      in.hands[1].trigger = v;
+      --confirm_;
+    }
+  }
+
+ private:
+  bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
+  std::mt19937 rng_;
+  int confirm_ = 0;
+};
+
+/// Runs `ticks` fuzzed ticks of Core<double, Profile> and counts commands outside the limits:
+/// the hard caps, the LiDAR guard (no translation toward a mini-map return inside the guard
+/// distance, none without a scan) and the e-stop (while stopped: arms, head, torso and
+/// grippers hold, the arms are paused, no base axis speeds up).
 template <class Profile>
 long violations_in(long ticks, unsigned seed) {
   Loop<double, Profile> loop(Profile::kSpec.torso.has_lift ? 0.1 : 0.0);
   Fuzzer fuzz(seed);
+  ScanFuzzer scans(seed + 1U);
+  EstopFuzzer estops(seed + 2U);
+  const double reach = Profile::kSpec.base.footprint_radius_m + Profile::kDefaultParams.guard_distance_m;
+  std::uint64_t stopped_ticks = 0;
+  std::uint64_t guarded_ticks = 0;
   const robots::RobotSpec& spec = Profile::kSpec;
   const auto& p = Profile::kDefaultParams;
   const double dt = 1.0 / p.tick_rate_hz;
@@ -93,6 +160,8 @@ long violations_in(long ticks, unsigned seed) {
   long violations = 0;
   for (long k = 0; k < ticks && violations < 10; ++k) {
     fuzz.perturb(loop.in);
+    estops.perturb(loop.in, loop.last.status.estop);
+    if (k % 499 == 0) scans.next(loop.state.scan);
     if (k % 997 == 0) {
       loop.state.scan.sequence++;
       loop.state.scan.count = static_cast<std::uint16_t>(k % 361);
@@ -103,8 +172,31 @@ long violations_in(long ticks, unsigned seed) {
           (k % 5 == 0) ? std::numeric_limits<double>::quiet_NaN() : 0.0174;
     }
     --loop.in.sequence;  // Loop::tick adds one
-    const io::Command<double> c = loop.tick().command;
+    const Output<double> out = loop.tick();
+    const io::Command<double>& c = out.command;
     bool ok = true;
+    // The guard: nothing toward a close return; nothing at all without a scan.
+    const io::MiniMap<double>& mm = out.status.minimap;
+    if (mm.proximity == io::Proximity::kNoScan) {
+      ok = ok && c.base.vx_mps == 0.0 && c.base.vy_mps == 0.0;
+    }
+    for (std::size_t i = 0; i < mm.count; ++i) {
+      const auto& p = mm.points_m[i];
+      if (std::hypot(p[0], p[1]) < reach) {
+        ok = ok && c.base.vx_mps * p[0] + c.base.vy_mps * p[1] <= 1e-12;
+      }
+    }
+    guarded_ticks += out.status.guard_active ? 1U : 0U;
+    // The e-stop: everything holds, the arms are paused, the base only slows.
+    if (out.status.estop != io::EstopState::kClear) {
+      ++stopped_ticks;
+      ok = ok && c.arm_q_rad == prev.arm_q_rad && c.head_pan_tilt_rad == prev.head_pan_tilt_rad &&
+           c.torso_lift_m == prev.torso_lift_m && c.gripper_closed == prev.gripper_closed &&
+           !out.status.arms[0].engaged && !out.status.arms[1].engaged &&
+           std::abs(c.base.vx_mps) <= std::abs(prev.base.vx_mps) &&
+           std::abs(c.base.vy_mps) <= std::abs(prev.base.vy_mps) &&
+           std::abs(c.base.wz_radps) <= std::abs(prev.base.wz_radps);
+    }
     for (std::size_t i = 0; i < 2; ++i) {
       const auto& chain = loop.core.arm(i).ik().chain();
       for (std::size_t j = 0; j < 7; ++j) {
@@ -143,6 +235,10 @@ long violations_in(long ticks, unsigned seed) {
     }
     prev = c;
   }
+  // The run exercised what it checks.
+  EXPECT_GT(stopped_ticks, static_cast<std::uint64_t>(ticks / 100));
+  EXPECT_GT(guarded_ticks, static_cast<std::uint64_t>(ticks / 1000));
+  EXPECT_LT(stopped_ticks, static_cast<std::uint64_t>(ticks * 9 / 10));
   return violations;
 }
 
