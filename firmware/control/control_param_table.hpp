@@ -156,8 +156,8 @@ inline constexpr std::array kControlParamTable{
     TELEOP_PARAM_D(estop_confirm_s, "s", 0.2, 5.0,
                    "both triggers held this long, pressed after the stop's release, clear it"),
     TELEOP_PARAM_D(guard_distance_m, "m", 0.0, 2.0,
-                   "no base translation toward a return this close to the footprint (the "
-                   "paper's code stops at 0.5 m); 0 = off"),
+                   "no base translation toward a return this close to the footprint: the "
+                   "mini-map's red line (the paper's 0.5 m blocks every table); 0 = off"),
     TELEOP_PARAM_B(assist.base_yaw_at_head_pan_limit,
                    "assist: the base turns while the head pan is at its limit (off: the paper)"),
     TELEOP_PARAM_D(assist.head_pan_yaw_gain_per_s, "1/s", 0.0, 10.0,

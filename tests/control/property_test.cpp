@@ -181,9 +181,9 @@ long violations_in(long ticks, unsigned seed) {
       ok = ok && c.base.vx_mps == 0.0 && c.base.vy_mps == 0.0;
     }
     for (std::size_t i = 0; i < mm.count; ++i) {
-      const auto& p = mm.points_m[i];
-      if (std::hypot(p[0], p[1]) < reach) {
-        ok = ok && c.base.vx_mps * p[0] + c.base.vy_mps * p[1] <= 1e-12;
+      const auto& ret = mm.points_m[i];
+      if (std::hypot(ret[0], ret[1]) < reach) {
+        ok = ok && c.base.vx_mps * ret[0] + c.base.vy_mps * ret[1] <= 1e-12;
       }
     }
     guarded_ticks += out.status.guard_active ? 1U : 0U;

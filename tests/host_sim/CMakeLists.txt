@@ -7,6 +7,7 @@ teleop_add_test(test_host_sim SOURCES
   cli_test.cpp
   params_cli_test.cpp
   csv_operator_test.cpp
+  guard_test.cpp
   lsan_suppressions.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
