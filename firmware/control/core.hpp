@@ -120,8 +120,8 @@ class Core {
     const PadDirection dir = classify_pad(right.pad, right.pad_pressed, margin_);
 
     // Torso (constrained).
-    f.torso = torso_.step(
-        TorsoIn<S>{dir, operate && f.pads_valid, base_must_stop(f) || f.estop.stopped});
+    f.torso =
+        torso_.step(TorsoIn<S>{dir, operate && f.pads_valid, base_must_stop(f) || f.estop.stopped});
 
     // Safety-aware damping: an arm extended beyond delta_arm, or the torso above
     // delta_torso in the lift-joint coordinate.

@@ -30,8 +30,8 @@ bool estop_gesture(const io::OperatorInput<S>& in) noexcept {
 }
 
 struct EstopIn {
-  bool packet = false;      ///< OperatorInput::estop in the latest sample
-  bool gesture = false;     ///< estop_gesture() of the latest sample
+  bool packet = false;         ///< OperatorInput::estop in the latest sample
+  bool gesture = false;        ///< estop_gesture() of the latest sample
   bool both_triggers = false;  ///< both triggers pressed (mapped)
   bool any_trigger = false;    ///< either trigger pressed (mapped)
   bool link_alive = false;     ///< a stale sample's gesture or confirm is not counted

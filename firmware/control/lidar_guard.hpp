@@ -34,9 +34,8 @@ class LidarGuard {
       : enabled_(0.0 < guard_distance_m),
         reach2_(math::from_double<S>((footprint_radius_m + guard_distance_m) *
                                      (footprint_radius_m + guard_distance_m))),
-        keep2_(math::from_double<S>(
-            (footprint_radius_m + guard_distance_m + kGuardScanTravelM) *
-            (footprint_radius_m + guard_distance_m + kGuardScanTravelM))),
+        keep2_(math::from_double<S>((footprint_radius_m + guard_distance_m + kGuardScanTravelM) *
+                                    (footprint_radius_m + guard_distance_m + kGuardScanTravelM))),
         travel2_(math::from_double<S>(kGuardScanTravelM * kGuardScanTravelM)) {}
 
   /// This tick's allowed translations, in the current base frame. `map` is the mini-map of

@@ -149,7 +149,8 @@ long violations_in(long ticks, unsigned seed) {
   Fuzzer fuzz(seed);
   ScanFuzzer scans(seed + 1U);
   EstopFuzzer estops(seed + 2U);
-  const double reach = Profile::kSpec.base.footprint_radius_m + Profile::kDefaultParams.guard_distance_m;
+  const double reach =
+      Profile::kSpec.base.footprint_radius_m + Profile::kDefaultParams.guard_distance_m;
   std::uint64_t stopped_ticks = 0;
   std::uint64_t guarded_ticks = 0;
   const robots::RobotSpec& spec = Profile::kSpec;

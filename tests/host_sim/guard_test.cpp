@@ -52,10 +52,11 @@ class PadOperator final : public Operator {
       in.hands[i].pose.pose.position_m = {i == 0 ? -0.2 : 0.2, 1.1, -0.3};
       in.hands[i].pose.pose.orientation_wxyz = {1.0, 0.0, 0.0, 0.0};
     }
-    const auto leg = std::find_if(legs_.begin(), legs_.end(),
-                                  [&](const Leg& l) { return obs.t_s < l.until_s; });
+    const auto leg =
+        std::find_if(legs_.begin(), legs_.end(), [&](const Leg& l) { return obs.t_s < l.until_s; });
     done_ = leg == legs_.end();
-    in.hands[0].pad = done_ ? std::array<double, 2>{} : std::array<double, 2>{leg->pad_x, leg->pad_y};
+    in.hands[0].pad =
+        done_ ? std::array<double, 2>{} : std::array<double, 2>{leg->pad_x, leg->pad_y};
     in.hands[0].pad_pressed = !done_;
   }
   bool finished() const override { return done_; }

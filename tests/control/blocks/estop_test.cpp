@@ -14,8 +14,8 @@
 namespace teleop::control {
 namespace {
 
-const std::uint32_t kHold = math::round_to_u32(profiles::kTiagoParams.estop_hold_s *
-                                               profiles::kTiagoParams.tick_rate_hz);
+const std::uint32_t kHold =
+    math::round_to_u32(profiles::kTiagoParams.estop_hold_s * profiles::kTiagoParams.tick_rate_hz);
 const std::uint32_t kConfirm = math::round_to_u32(profiles::kTiagoParams.estop_confirm_s *
                                                   profiles::kTiagoParams.tick_rate_hz);
 

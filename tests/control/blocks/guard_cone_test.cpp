@@ -67,8 +67,8 @@ TEST(GuardCone, ProjectionIsTheNearestAllowedTwist_AgainstABruteForceSearch) {
     // A cone narrower than a half turn: b within (0, pi) counter-clockwise of a.
     const double ta = 3.2 * u(rng);
     const double tb = ta + 1.5 * (u(rng) + 1.0);
-    const Cone c = cone({0.8 * std::cos(ta), 0.8 * std::sin(ta)},
-                        {0.6 * std::cos(tb), 0.6 * std::sin(tb)});
+    const Cone c =
+        cone({0.8 * std::cos(ta), 0.8 * std::sin(ta)}, {0.6 * std::cos(tb), 0.6 * std::sin(tb)});
     const Vec2<double> v{0.3 * u(rng), 0.3 * u(rng)};
     const Vec2<double> p = c.project(v);
     ASSERT_TRUE(c.allows(p)) << "case " << k;

@@ -49,7 +49,9 @@ struct Rig {
   GuardCone<S> step() { return guard.step(minimap.step(scan), scan.sequence, odom); }
 };
 
-Vec2<double> d2(const Vec2<double>& v) { return v; }
+Vec2<double> d2(const Vec2<double>& v) {
+  return v;
+}
 
 TEST(LidarGuard, OpenSpaceIsFree) {
   Rig<double> rig;
