@@ -11,6 +11,7 @@ teleop_add_test(test_host_sim SOURCES
   recorded_operator_test.cpp
   output_errors_test.cpp
   render_caches_env.cpp
+  guard_test.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
