@@ -14,15 +14,14 @@ struct SimHal {
   Simulation& sim;
 
   std::uint64_t now_ns() const {
-    return sim.stage_clock_ != nullptr
-               ? sim.stage_clock_->now_ns()
-               : static_cast<std::uint64_t>(std::llround(sim.t_s_ * 1e9));
+    return sim.stage_clock_ != nullptr ? sim.stage_clock_->now_ns()
+                                       : static_cast<std::uint64_t>(std::llround(sim.t_s_ * 1e9));
   }
 
   void read_input(io::OperatorInput<double>& in) {
     sim.stages_.tick_start_ns = now_ns();
-    sim.stages_.input_rx_ns = sim.stage_clock_ != nullptr ? sim.stage_clock_->input_rx_ns()
-                                                          : sim.stages_.tick_start_ns;
+    sim.stages_.input_rx_ns =
+        sim.stage_clock_ != nullptr ? sim.stage_clock_->input_rx_ns() : sim.stages_.tick_start_ns;
     const Observation obs{sim.t_s_, sim.plant_.get(), sim.objects_.get(), &sim.status_};
     sim.op_->sample(obs, sim.input_);
     in = sim.input_;

@@ -31,6 +31,21 @@ TEST(LinkEndToEnd, Lossless_AcceptsEveryPacketAndSucceeds) {
   EXPECT_EQ(r.losses, 0U);
 }
 
+TEST(LinkEndToEnd, EstopPacket_LatchesTheCoreAndStopsTheBase) {
+  LinkRig rig(kScene, 20.0);
+  Perfect net;
+  // At 12 s base_arm is driving the base through the door.
+  const RigResult r = rig.run(net, LinkRig::kNever, 6000);
+  expect_safe(r);
+  EXPECT_EQ(rig.sim().status().estop, io::EstopState::kLatched);
+  const io::BaseState<double> b = rig.sim().plant().state().base;
+  EXPECT_NEAR(b.vx_mps, 0.0, 1e-9);
+  EXPECT_NEAR(b.vy_mps, 0.0, 1e-9);
+  EXPECT_NEAR(b.wz_radps, 0.0, 1e-9);
+  EXPECT_FALSE(r.success) << "nothing moved after the e-stop";
+  EXPECT_EQ(r.ticks, 10000U);
+}
+
 /// 150 datagrams per tick ahead of the real traffic: 50 of garbage and 100 forged packets
 /// with a well-formed header bound to the robot's nonce and a random tag, each costing a tag
 /// check (a headset sends under 2 per tick).

@@ -144,7 +144,9 @@ class LinkRig {
   /// Runs the scene with `net` between the operator and the robot, checking every tick. At
   /// `restart_tick` the operator's program restarts: a new sender with a new session id,
   /// which learns the robot's nonce again from the answer to its first (unbound) packet.
-  RigResult run(FaultModel& net, std::uint64_t restart_tick = kNever) {
+  /// From `estop_tick` on, every packet carries the e-stop request (the e-stop packet).
+  RigResult run(FaultModel& net, std::uint64_t restart_tick = kNever,
+                std::uint64_t estop_tick = kNever) {
     RigResult r;
     handshake();
     const FaultModel::Send send = [this](std::span<const std::uint8_t> b) {
@@ -167,7 +169,9 @@ class LinkRig {
       }
       if (in.sequence != last_seq) {
         last_seq = in.sequence;
-        const protocol::EncodeResult e = sender_->encode(in, timer_->now_ns(), tx);
+        io::OperatorInput<double> sent = in;
+        sent.estop = k >= estop_tick;
+        const protocol::EncodeResult e = sender_->encode(sent, timer_->now_ns(), tx);
         EXPECT_EQ(e.status, protocol::ProtocolStatus::kOk);
         ++r.packets;
         net.deliver(Bytes(tx.begin(), tx.begin() + static_cast<long>(e.size)), k, send);

@@ -31,8 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("onboard_" + std::to_string(::getpid()) + "_" + name);
+  fs::path d = fs::temp_directory_path() / ("onboard_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

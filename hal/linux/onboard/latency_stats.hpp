@@ -4,8 +4,8 @@
 // compile time, so adding a sample inside the tick never allocates.
 
 #include <array>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 namespace teleop::onboard {

@@ -61,9 +61,7 @@ class SimRobot final : public SimRobotView {
   }
   double period_s() const override { return sim_.controller().period_s(); }
   const host_sim::Simulation& simulation() const override { return sim_; }
-  void set_stage_clock(const host_sim::StageClock* clock) override {
-    sim_.set_stage_clock(clock);
-  }
+  void set_stage_clock(const host_sim::StageClock* clock) override { sim_.set_stage_clock(clock); }
 
   std::string finish(const std::string& extra_json) override {
     if (!log_.close()) {

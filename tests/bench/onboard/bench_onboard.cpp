@@ -6,8 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <cmath>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
