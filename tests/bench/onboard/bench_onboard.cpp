@@ -17,6 +17,7 @@
 #include "firmware/protocol/operator_sender.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 #include "hal/linux/onboard/onboard_loop.hpp"
+#include "hal/linux/onboard/realtime.hpp"
 #include "hal/linux/onboard/sim_robot.hpp"
 #include "hal/linux/send/udp_peer.hpp"
 #include "hal/linux/sodium_hmac.hpp"
@@ -51,8 +52,16 @@ io::OperatorInput<double> sample() {
   return in;
 }
 
-// 5 s at the core's 500 Hz per iteration: the loop as teleop_onboard runs it.
+// 5 s at the core's 500 Hz per iteration: the loop as teleop_onboard runs it; /1 with
+// --realtime's SCHED_FIFO and mlockall (skipped where they are refused).
 void BM_OnboardLoop(benchmark::State& state) {
+  if (state.range(0) == 1) {
+    const onboard::RealtimeResult rt = onboard::enable_realtime(80);
+    if (!rt.fifo) {
+      state.SkipWithError("SCHED_FIFO refused (needs CAP_SYS_NICE)");
+      return;
+    }
+  }
   const Auth auth(key());
   onboard::SimRobotOptions so;
   so.scene = "base_arm";
@@ -118,6 +127,12 @@ void BM_OnboardLoop(benchmark::State& state) {
   state.counters["overruns"] = static_cast<double>(r.overruns);
   state.counters["inputs"] = static_cast<double>(r.latency.count());
 }
-BENCHMARK(BM_OnboardLoop)->Iterations(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OnboardLoop)
+    ->ArgName("realtime")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
