@@ -2,6 +2,9 @@ teleop_add_test(test_hal_linux SOURCES
   udp_operator_link_test.cpp
   sodium_hmac_test.cpp
   key_file_test.cpp)
+if(CMAKE_CROSSCOMPILING)
+  target_compile_definitions(test_hal_linux PRIVATE TELEOP_TESTS_UNDER_EMULATION=1)
+endif()
 
 # tools/keygen end to end, its key read back by the loader the robot runs (native builds:
 # the script runs the checker directly).

@@ -15,6 +15,13 @@
 #include <fstream>
 #include <string>
 
+// Cross builds run under qemu-user, where a forked child that changes its uid never returns.
+#ifdef TELEOP_TESTS_UNDER_EMULATION
+constexpr bool kUnderEmulation = true;
+#else
+constexpr bool kUnderEmulation = false;
+#endif
+
 namespace teleop::hal {
 namespace {
 
@@ -113,6 +120,9 @@ TEST_F(KeyFileTest, Unreadable_WhenNoReadPermission) {
     EXPECT_EQ(load(path).status, KeyFileStatus::kUnreadable);
     return;
   }
+  if (kUnderEmulation) {
+    GTEST_SKIP() << "a forked child changing its uid hangs under qemu-user";
+  }
   // root reads anything: ask as an ordinary user who owns the file and may reach it.
   ASSERT_EQ(::chmod(dir_.c_str(), 0711), 0);
   ASSERT_EQ(::chown(path.c_str(), kNobody, kNobody), 0);
@@ -126,6 +136,9 @@ TEST_F(KeyFileTest, WrongOwner_WhenOwnedByAnotherUser) {
   }
   ASSERT_EQ(::chown(path.c_str(), kNobody, kNobody), 0);
   EXPECT_EQ(load(path).status, KeyFileStatus::kWrongOwner);
+  if (kUnderEmulation) {
+    GTEST_SKIP() << "a forked child changing its uid hangs under qemu-user";
+  }
   // The owner is compared with the effective uid: as that user the same file loads.
   ASSERT_EQ(::chmod(dir_.c_str(), 0711), 0);
   EXPECT_EQ(status_as_user(path, kNobody), static_cast<int>(KeyFileStatus::kOk));
