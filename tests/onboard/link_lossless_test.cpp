@@ -12,15 +12,6 @@
 namespace teleop::onboard::testing {
 namespace {
 
-constexpr const char* kScene = "base_arm";
-constexpr double kSeconds = 60.0;
-
-void expect_safe(const RigResult& r) {
-  EXPECT_EQ(r.out_of_limits, 0U);
-  EXPECT_EQ(r.late_stops, 0U) << "a silence the watchdog did not flag in time + 1 tick";
-  EXPECT_EQ(r.base_not_stopped, 0U) << "the base still moving after a silence";
-}
-
 TEST(LinkEndToEnd, Lossless_AcceptsEveryPacketAndSucceeds) {
   LinkRig rig(kScene, kSeconds);
   Perfect net;

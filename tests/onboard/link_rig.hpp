@@ -75,6 +75,17 @@ struct RigResult {
   hal::LinkCounters link{};
 };
 
+// base_arm drives the base for most of its 36 s, so every silence catches the base moving.
+inline constexpr const char* kScene = "base_arm";
+inline constexpr double kSeconds = 60.0;
+
+/// What every run must show, whatever the network did.
+inline void expect_safe(const RigResult& r) {
+  EXPECT_EQ(r.out_of_limits, 0U);
+  EXPECT_EQ(r.late_stops, 0U) << "a silence the watchdog did not flag in time + 1 tick";
+  EXPECT_EQ(r.base_not_stopped, 0U) << "the base still moving after a silence";
+}
+
 class LinkRig {
  public:
   explicit LinkRig(const std::string& scene_name, double seconds, std::uint32_t seed = 1)

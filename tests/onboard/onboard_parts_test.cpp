@@ -85,10 +85,10 @@ TEST(SendCli, BadArguments_AreOneLineErrors) {
     EXPECT_EQ(p.error.find('\n'), std::string::npos) << p.error;
   }
   const send::SendParse good =
-      send::parse_send_cli({"--key", "k", "--to", "10.0.0.2:5000", "--loss", "0.5", "--jitter",
+      send::parse_send_cli({"--key", "k", "--to", "127.0.0.1:5000", "--loss", "0.5", "--jitter",
                             "20", "--rate", "2", "--seed", "3", "a.csv"});
   ASSERT_TRUE(good.ok()) << good.error;
-  EXPECT_EQ(good.options.to_address, "10.0.0.2");
+  EXPECT_EQ(good.options.to_address, "127.0.0.1");
   EXPECT_EQ(good.options.to_port, 5000);
   EXPECT_DOUBLE_EQ(good.options.loss, 0.5);
   EXPECT_DOUBLE_EQ(good.options.jitter_ms, 20.0);

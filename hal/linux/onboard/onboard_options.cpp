@@ -7,7 +7,6 @@
 
 namespace teleop::onboard {
 
-namespace {
 bool parse_number(const std::string& s, double& out) {
   const char* end = s.data() + s.size();
   const auto r = std::from_chars(s.data(), end, out);
@@ -19,7 +18,6 @@ bool parse_u32(const std::string& s, std::uint32_t& out) {
   const auto r = std::from_chars(s.data(), end, out);
   return !s.empty() && s[0] != '-' && r.ec == std::errc() && r.ptr == end;
 }
-}  // namespace
 
 bool parse_endpoint(const std::string& text, std::string& address, std::uint16_t& port) {
   const std::size_t colon = text.rfind(':');

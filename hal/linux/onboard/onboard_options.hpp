@@ -36,6 +36,11 @@ struct OnboardParse {
 
 OnboardParse parse_onboard_cli(const std::vector<std::string>& args);
 
+/// The whole of `s` as a finite number (no trailing text).
+bool parse_number(const std::string& s, double& out);
+/// The whole of `s` as an unsigned 32-bit integer (no sign, no trailing text).
+bool parse_u32(const std::string& s, std::uint32_t& out);
+
 /// "ADDR:PORT" with a dotted IPv4 address and a port in [0, 65535] (0: any free port).
 bool parse_endpoint(const std::string& text, std::string& address, std::uint16_t& port);
 

@@ -1,19 +1,8 @@
 #include "hal/linux/send/send_options.hpp"
 
-#include <charconv>
-#include <cmath>
-
 #include "hal/linux/onboard/onboard_options.hpp"
 
 namespace teleop::send {
-
-namespace {
-bool parse_number(const std::string& s, double& out) {
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return !s.empty() && r.ec == std::errc() && r.ptr == end && std::isfinite(out);
-}
-}  // namespace
 
 std::string send_usage() {
   return "usage: tools/send --key FILE [--to ADDR:PORT] [--rate R] [--loss P] [--jitter MS]\n"
@@ -67,32 +56,31 @@ SendParse parse_send_cli(const std::vector<std::string>& args) {
         return fail("--to wants ADDR:PORT with a dotted IPv4 address, got '" + v + "'");
       }
     } else if (a == "--rate") {
-      if (!parse_number(v, x) || x <= 0.0 || x > 100.0) {
+      if (!onboard::parse_number(v, x) || x <= 0.0 || x > 100.0) {
         return fail("--rate wants a number in (0, 100], got '" + v + "'");
       }
       o.rate = x;
     } else if (a == "--loss") {
-      if (!parse_number(v, x) || x < 0.0 || x >= 1.0) {
+      if (!onboard::parse_number(v, x) || x < 0.0 || x >= 1.0) {
         return fail("--loss wants a probability in [0, 1), got '" + v + "'");
       }
       o.loss = x;
     } else if (a == "--jitter") {
-      if (!parse_number(v, x) || x < 0.0 || x > 2000.0) {
+      if (!onboard::parse_number(v, x) || x < 0.0 || x > 2000.0) {
         return fail("--jitter wants milliseconds in [0, 2000], got '" + v + "'");
       }
       o.jitter_ms = x;
     } else if (a == "--seed") {
-      if (!parse_number(v, x) || x < 0.0 || x > 4294967295.0 || x != std::floor(x)) {
+      if (!onboard::parse_u32(v, o.seed)) {
         return fail("--seed wants an unsigned 32-bit integer, got '" + v + "'");
       }
-      o.seed = static_cast<std::uint32_t>(x);
     } else if (a == "--clock") {
       if (v != "wall" && v != "sim") {
         return fail("--clock wants wall or sim, got '" + v + "'");
       }
       o.clock = v == "sim" ? SendClock::kSim : SendClock::kWall;
     } else if (a == "--tick-hz") {
-      if (!parse_number(v, x) || x < 1.0 || x > 10000.0) {
+      if (!onboard::parse_number(v, x) || x < 1.0 || x > 10000.0) {
         return fail("--tick-hz wants a rate in [1, 10000] Hz, got '" + v + "'");
       }
       o.tick_hz = x;
