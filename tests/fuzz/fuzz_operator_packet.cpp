@@ -1,7 +1,7 @@
 // The robot's side of the link on any stream of datagrams (datagram_stream.hpp): the
 // operator-payload decoder and one OperatorLinkGuard (tag budget kTagChecksPerTick) fed
 // every datagram of the input at its receive time, the nonce rotated whenever the guard asks,
-// as UdpOperatorLink does, unless the record holds it back (so a full table is reached too).
+// as OperatorLink does, unless the record holds it back (so a full table is reached too).
 // Nothing crashes or trips a sanitizer, and after each datagram (abort() otherwise):
 //  - the verdict agrees with an independent look at the bytes: a frame verdict exactly when
 //    check_frame fails, kRateLimited exactly when this tick already checked the budget's

@@ -1,5 +1,5 @@
 teleop_add_test(test_hal_linux SOURCES
-  udp_operator_link_test.cpp
+  operator_link_test.cpp
   sodium_hmac_test.cpp
   key_file_test.cpp)
 if(CMAKE_CROSSCOMPILING)

@@ -14,6 +14,12 @@ if(TARGET teleop_onboard_lib)
     teleop_add_test(test_onboard_faults SOURCES
       link_faults_test.cpp
       LIBS teleop_onboard_lib)
+    # The operator page's server against a libwebsockets TLS client on 127.0.0.1.
+    teleop_add_test(test_onboard_page SOURCES
+      operator_page_server_test.cpp
+      LIBS teleop_onboard_lib ${LWS_LIBRARY})
+    target_include_directories(test_onboard_page SYSTEM PRIVATE ${LWS_INCLUDE_DIR})
+    target_compile_definitions(test_onboard_page PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
   if(TARGET teleop_host_sim)
     teleop_add_test(test_onboard_programs TIMEOUT 300 SOURCES

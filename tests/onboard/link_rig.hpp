@@ -25,7 +25,7 @@
 #include "hal/linux/onboard/sim_robot.hpp"
 #include "hal/linux/send/udp_peer.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 #include "host_sim/controller.hpp"
 #include "host_sim/scene.hpp"
 #include "host_sim/scripted_operator.hpp"
@@ -34,7 +34,7 @@
 namespace teleop::onboard::testing {
 
 using Auth = hal::SodiumHmac128;
-using Link = hal::UdpOperatorLink<double, Auth>;
+using Link = hal::OperatorLink<double, Auth>;
 using Sender = protocol::OperatorSender<double, Auth>;
 using Bytes = std::vector<std::uint8_t>;
 
@@ -103,7 +103,7 @@ class LinkRig {
     EXPECT_NE(robot_, nullptr) << error;
     timer_ = std::make_unique<TickTimer>(
         ClockMode::kSim, static_cast<std::uint64_t>(std::llround(robot_->period_s() * 1e9)));
-    hal::UdpLinkConfig lc;
+    hal::LinkConfig lc;
     lc.bind_address = "127.0.0.1";
     lc.bind_port = 0;
     link_ = std::make_unique<Link>();

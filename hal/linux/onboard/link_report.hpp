@@ -9,11 +9,11 @@
 #include <utility>
 
 #include "firmware/protocol/guard_verdict.hpp"
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 
 namespace teleop::onboard {
 
-using CounterList = std::array<std::pair<const char*, std::uint32_t>, 23>;
+using CounterList = std::array<std::pair<const char*, std::uint32_t>, 24>;
 
 inline CounterList link_counter_list(const hal::LinkCounters& l, const protocol::GuardCounters& g) {
   return {{{"datagrams", l.datagrams},
@@ -38,7 +38,8 @@ inline CounterList link_counter_list(const hal::LinkCounters& l, const protocol:
            {"unbound_replies", l.unbound_replies},
            {"receive_errors", l.receive_errors},
            {"encode_errors", l.encode_errors},
-           {"send_errors", l.send_errors}}};
+           {"send_errors", l.send_errors},
+           {"page_messages", l.page_messages}}};
 }
 
 /// The "link" member of measures.json (two-space indented, no trailing comma).

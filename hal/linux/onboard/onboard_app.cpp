@@ -14,11 +14,15 @@
 #include "hal/linux/onboard/link_report.hpp"
 #include "hal/linux/onboard/onboard_loop.hpp"
 #include "hal/linux/onboard/onboard_options.hpp"
+#if defined(TELEOP_ONBOARD_PAGE)
+#include "hal/linux/onboard/operator_page_server.hpp"
+#include "hal/linux/onboard/page_report.hpp"
+#endif
 #include "hal/linux/onboard/realtime.hpp"
 #include "hal/linux/onboard/sim_robot.hpp"
 #include "hal/linux/random.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 #include "host_sim/cli.hpp"
 #include "host_sim/controller.hpp"
 
@@ -56,7 +60,7 @@ class SignalScope {
   struct sigaction old_term_ {};
 };
 
-using Link = hal::UdpOperatorLink<double, hal::SodiumHmac128>;
+using Link = hal::OperatorLink<double, hal::SodiumHmac128>;
 
 /// How long after a stop request the loop waits for the base to come to rest [s]: the
 /// base's hard deceleration brings it from full speed to zero well within this.
@@ -221,7 +225,7 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   }
 
   const hal::SodiumHmac128 auth(key.key);
-  hal::UdpLinkConfig lc;
+  hal::LinkConfig lc;
   lc.bind_address = o.listen_address.c_str();
   lc.bind_port = o.listen_port;
   if (o.clock == ClockMode::kSim) {
@@ -233,6 +237,32 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "teleop_onboard: cannot listen on " << o.listen_address << ":" << o.listen_port << "\n";
     return 1;
   }
+#if defined(TELEOP_ONBOARD_PAGE)
+  // Started before the first tick and stopped after the last; the link only holds its port.
+  std::unique_ptr<OperatorPageServer> page;
+  if (o.operator_page) {
+    PageServerConfig pc;
+    pc.listen_address = o.page_address;
+    pc.listen_port = o.page_port;
+    pc.tls_cert_file = o.tls_cert_file;
+    pc.tls_key_file = o.tls_key_file;
+    pc.page_dir = o.page_dir.empty() ? TELEOP_OPERATOR_PAGE_DIR : o.page_dir;
+    page = start_operator_page_server(pc, error);
+    if (page == nullptr) {
+      err << "teleop_onboard: " << error << "\n";
+      return error.rfind("cannot serve", 0) == 0 ? 1 : 2;
+    }
+    link->attach_page(&page->port());
+    out << "teleop_onboard: operator page on https://" << o.page_address << ":"
+        << page->listen_port() << "/\n"
+        << std::flush;
+  }
+#else
+  if (o.operator_page) {
+    err << "teleop_onboard: this build has no operator page (libwebsockets was not found)\n";
+    return 2;
+  }
+#endif
   if (o.realtime) {
     const RealtimeResult rt = enable_realtime(80);
     err << rt.warnings;
@@ -305,9 +335,17 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   const LoopReport& rep = loop->report();
   std::string extra = loop_json(rep);
   extra.append(",\n").append(link_json(link->counters(), link->guard_counters()));
+#if defined(TELEOP_ONBOARD_PAGE)
+  if (page != nullptr) {
+    extra.append(",\n").append(page_json(page->counters()));
+  }
+#endif
   const std::string written = robot->finish(extra);
   out << "teleop_onboard: ended by " << ended << "\n"
       << loop_summary(rep) << link_summary(link->counters(), link->guard_counters())
+#if defined(TELEOP_ONBOARD_PAGE)
+      << (page != nullptr ? page_summary(page->counters()) : std::string())
+#endif
       << "  outputs        " << o.out_dir
       << (sim_view != nullptr ? "/{log.csv,measures.json,topdown.png,gui.png}\n"
                               : "/{log.csv,measures.json}\n");

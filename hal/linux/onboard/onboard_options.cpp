@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -42,6 +43,8 @@ std::string onboard_usage() {
          "                      [--params FILE] [--param NAME=VALUE]... [--listen ADDR:PORT]\n"
          "                      [--clock wall|sim] [--realtime] [--seconds S] [--seed N]\n"
          "                      [--out DIR] [--sim-timeout S]\n"
+         "                      [--operator-page --tls-cert FILE --tls-key FILE\n"
+         "                       [--page-listen ADDR:PORT] [--page-dir DIR]]\n"
          "  --key FILE         the link's pre-shared key (tools/keygen; mode 0600)\n"
          "  --robot sim        the robot side: sim is host_sim's robot and world in-process;\n"
          "                     ros2 a TIAGo through PAL's ROS 2 controllers, unitree a G1\n"
@@ -61,6 +64,12 @@ std::string onboard_usage() {
          "  --seed N           the sim robot's object placement jitter (default 1)\n"
          "  --out DIR          output directory (default onboard_out)\n"
          "  --sim-timeout S    sim clock: end the run after S s without a datagram (default 5)\n"
+         "  --operator-page    also serve the operator's WebXR page over HTTPS, and take its\n"
+         "                     WebSocket's packets through the same checks as UDP (wall clock)\n"
+         "  --tls-cert FILE    the page's certificate and private key (PEM; tools/keygen --tls)\n"
+         "  --tls-key FILE\n"
+         "  --page-listen A:P  where the page is served (default 0.0.0.0:47843)\n"
+         "  --page-dir DIR     the page's files (tools/operator, after npm ci)\n"
          "SIGINT or SIGTERM: e-stop, wait for the base to stop, write the outputs, exit 0.\n"
          "Exit codes: 0 ran, 1 an output or the socket failed, 2 a bad argument, key or file.\n";
 }
@@ -80,6 +89,10 @@ OnboardParse parse_onboard_cli(const std::vector<std::string>& args) {
     }
     if (a == "--realtime") {
       o.realtime = true;
+      continue;
+    }
+    if (a == "--operator-page") {
+      o.operator_page = true;
       continue;
     }
     if (a.rfind("--", 0) != 0) {
@@ -133,8 +146,32 @@ OnboardParse parse_onboard_cli(const std::vector<std::string>& args) {
       if (!parse_number(v, o.sim_timeout_s) || o.sim_timeout_s <= 0.0 || o.sim_timeout_s > 3600.0) {
         return fail("--sim-timeout wants a number of seconds in (0, 3600], got '" + v + "'");
       }
+    } else if (a == "--page-listen") {
+      if (!parse_endpoint(v, o.page_address, o.page_port)) {
+        return fail("--page-listen wants ADDR:PORT with a dotted IPv4 address, got '" + v + "'");
+      }
+    } else if (a == "--tls-cert") {
+      o.tls_cert_file = v;
+    } else if (a == "--tls-key") {
+      o.tls_key_file = v;
+    } else if (a == "--page-dir") {
+      o.page_dir = v;
     } else {
       return fail("unknown option '" + a + "' (see --help)");
+    }
+  }
+  const bool page_option = !o.tls_cert_file.empty() || !o.tls_key_file.empty() ||
+                           !o.page_dir.empty() ||
+                           std::find(args.begin(), args.end(), "--page-listen") != args.end();
+  if (page_option && !o.operator_page) {
+    return fail("--page-listen, --page-dir, --tls-cert and --tls-key need --operator-page");
+  }
+  if (o.operator_page) {
+    if (o.tls_cert_file.empty() || o.tls_key_file.empty()) {
+      return fail("--operator-page needs --tls-cert FILE and --tls-key FILE (tools/keygen --tls)");
+    }
+    if (o.clock != ClockMode::kWall) {
+      return fail("--operator-page runs on the wall clock: a headset sends in real time");
     }
   }
   if (o.robot == "ros2" && o.profile != "tiago") {

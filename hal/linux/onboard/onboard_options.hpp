@@ -28,6 +28,12 @@ struct OnboardOptions {
   std::uint32_t seed = 1;               ///< --seed: the sim robot's scene jitter
   std::string out_dir = "onboard_out";  ///< --out DIR
   double sim_timeout_s = 5.0;  ///< --sim-timeout: sim clock ends when no datagram for this long
+  bool operator_page = false;  ///< --operator-page: serve the WebXR page and its WebSocket
+  std::string page_address = "0.0.0.0";  ///< --page-listen ADDR:PORT
+  std::uint16_t page_port = 47843;
+  std::string tls_cert_file;  ///< --tls-cert FILE (PEM, tools/keygen --tls)
+  std::string tls_key_file;   ///< --tls-key FILE
+  std::string page_dir;       ///< --page-dir DIR (default: the source tree's tools/operator)
 };
 
 struct OnboardParse {

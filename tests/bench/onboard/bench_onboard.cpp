@@ -21,14 +21,14 @@
 #include "hal/linux/onboard/sim_robot.hpp"
 #include "hal/linux/send/udp_peer.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 #include "host_sim/controller.hpp"
 
 namespace {
 
 using namespace teleop;
 using Auth = hal::SodiumHmac128;
-using Link = hal::UdpOperatorLink<double, Auth>;
+using Link = hal::OperatorLink<double, Auth>;
 using Sender = protocol::OperatorSender<double, Auth>;
 
 std::array<std::uint8_t, 32> key() {
@@ -70,7 +70,7 @@ void BM_OnboardLoop(benchmark::State& state) {
   so.seconds = 1e4;
   std::string error;
   const auto robot = onboard::make_sim_robot(so, error);
-  hal::UdpLinkConfig lc;
+  hal::LinkConfig lc;
   lc.bind_address = "127.0.0.1";
   const auto link = std::make_unique<Link>();
   if (robot == nullptr || link->open(lc, auth, 0x1234567890ULL) != hal::LinkStatus::kOk) {

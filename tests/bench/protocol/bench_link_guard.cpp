@@ -20,7 +20,7 @@
 #include "firmware/protocol/operator_input_packet.hpp"
 #include "firmware/protocol/operator_link_guard.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 
 namespace teleop {
 namespace {
@@ -32,8 +32,8 @@ using Packet = std::array<std::uint8_t, protocol::kOperatorInputBytes>;
 constexpr std::uint64_t kNonce = 0x1234ULL;
 constexpr std::uint64_t kSession = 0x5678ULL;
 constexpr std::uint64_t kPeriodNs = 2'000'000;  // one packet a 500 Hz tick
-/// Datagrams a UdpOperatorLink poll reads at most: the link's default.
-constexpr std::size_t kDatagramsPerPoll = hal::UdpLinkConfig{}.max_datagrams_per_poll;
+/// Datagrams a OperatorLink poll reads at most: the link's default.
+constexpr std::size_t kDatagramsPerPoll = hal::LinkConfig{}.max_datagrams_per_poll;
 
 const Auth& bench_auth() {
   static const std::array<std::uint8_t, 32> key{};

@@ -1,9 +1,9 @@
-// UdpOperatorLink on loopback (127.0.0.1 only), with a real OperatorSender on the other
+// OperatorLink on loopback (127.0.0.1 only), with a real OperatorSender on the other
 // socket: the handshake, newest-wins, a garbage flood in the same poll, where status goes
 // and how often, a robot restart, and the bounds. Time is passed in (no clock in the
 // assertions); loopback delivery is synchronous, so no sleeps are needed.
 
-#include "hal/linux/udp_operator_link.hpp"
+#include "hal/linux/operator_link.hpp"
 
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ constexpr const char* kLoopback = "127.0.0.1";
 constexpr std::uint64_t kMs = 1'000'000;
 constexpr std::uint64_t kRobotNonce = 0x0BADC0FFEE0DDF00ULL;
 
-using Link = UdpOperatorLink<double, SodiumHmac128>;
+using Link = OperatorLink<double, SodiumHmac128>;
 using Sender = protocol::OperatorSender<double, SodiumHmac128>;
 
 std::array<std::uint8_t, 32> key_bytes(std::uint8_t first) {
@@ -123,8 +123,8 @@ class Operator {
   io::Status<double> status_;
 };
 
-UdpLinkConfig loopback_config() {
-  UdpLinkConfig c;
+LinkConfig loopback_config() {
+  LinkConfig c;
   c.bind_address = kLoopback;
   c.bind_port = 0;
   return c;
@@ -149,12 +149,12 @@ void handshake(Link& link, Operator& vr, std::uint64_t now_ns) {
   ASSERT_EQ(vr.sender().robot_nonce(), link.robot_nonce());
 }
 
-TEST(UdpOperatorLink, Open_OnEphemeralLoopbackPort_AndErrors) {
+TEST(OperatorLink, Open_OnEphemeralLoopbackPort_AndErrors) {
   Link link;
   EXPECT_FALSE(link.is_open());
   EXPECT_EQ(link.send_status(some_status(1), 0), LinkStatus::kNotOpen);
   EXPECT_EQ(link.open(loopback_config(), auth(), 0), LinkStatus::kBadNonce);
-  UdpLinkConfig bad = loopback_config();
+  LinkConfig bad = loopback_config();
   bad.bind_address = "not-an-address";
   EXPECT_EQ(link.open(bad, auth(), kRobotNonce), LinkStatus::kBadAddress);
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
@@ -164,13 +164,13 @@ TEST(UdpOperatorLink, Open_OnEphemeralLoopbackPort_AndErrors) {
   EXPECT_EQ(link.poll_input(0), 0U) << "nothing pending: returns at once";
   EXPECT_FALSE(link.has_input());
   Link other;
-  UdpLinkConfig taken = loopback_config();
+  LinkConfig taken = loopback_config();
   taken.bind_port = link.local_port();
   EXPECT_EQ(other.open(taken, auth(), kRobotNonce), LinkStatus::kBindError);
   EXPECT_FALSE(other.is_open());
 }
 
-TEST(UdpOperatorLink, Handshake_ThenInputAccepted) {
+TEST(OperatorLink, Handshake_ThenInputAccepted) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0x1111222233334444ULL);
@@ -188,7 +188,7 @@ TEST(UdpOperatorLink, Handshake_ThenInputAccepted) {
   EXPECT_EQ(in.sequence, 2U);
 }
 
-TEST(UdpOperatorLink, GarbageFloodAheadOfTheRealPacket_SamePoll_DoesNotHideIt) {
+TEST(OperatorLink, GarbageFloodAheadOfTheRealPacket_SamePoll_DoesNotHideIt) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0xAAAA0000BBBB0000ULL);
@@ -222,7 +222,7 @@ TEST(UdpOperatorLink, GarbageFloodAheadOfTheRealPacket_SamePoll_DoesNotHideIt) {
   EXPECT_EQ(link.guard_counters().rate_limited, 0U);
 }
 
-TEST(UdpOperatorLink, NewestWins_WithinOnePoll) {
+TEST(OperatorLink, NewestWins_WithinOnePoll) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0x5555ULL);
@@ -240,7 +240,7 @@ TEST(UdpOperatorLink, NewestWins_WithinOnePoll) {
   EXPECT_EQ(link.guard_counters().replayed, 1U);
 }
 
-TEST(UdpOperatorLink, Status_OnlyToTheAuthenticatedOperator_AtTheBoundedRate) {
+TEST(OperatorLink, Status_OnlyToTheAuthenticatedOperator_AtTheBoundedRate) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0x7777ULL);
@@ -273,7 +273,7 @@ TEST(UdpOperatorLink, Status_OnlyToTheAuthenticatedOperator_AtTheBoundedRate) {
   EXPECT_EQ(link.counters().unbound_replies, 1U) << "the handshake's only";
 }
 
-TEST(UdpOperatorLink, UnboundAnswers_AtMostOnePerPeriod) {
+TEST(OperatorLink, UnboundAnswers_AtMostOnePerPeriod) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0x9999ULL);  // never reads its statuses: stays unbound
@@ -289,7 +289,7 @@ TEST(UdpOperatorLink, UnboundAnswers_AtMostOnePerPeriod) {
   EXPECT_EQ(received, 3);
 }
 
-TEST(UdpOperatorLink, RobotRestart_OldBindingRefused_OperatorRebinds) {
+TEST(OperatorLink, RobotRestart_OldBindingRefused_OperatorRebinds) {
   Operator vr(0x4242ULL);
   std::uint16_t port = 0;
   {
@@ -299,7 +299,7 @@ TEST(UdpOperatorLink, RobotRestart_OldBindingRefused_OperatorRebinds) {
     port = before.local_port();
   }
   Link after;
-  UdpLinkConfig c = loopback_config();
+  LinkConfig c = loopback_config();
   c.bind_port = port;
   ASSERT_EQ(after.open(c, auth(), kRobotNonce + 1), LinkStatus::kOk);
   vr.send(5 * kMs, port);  // still bound to the old nonce
@@ -311,7 +311,7 @@ TEST(UdpOperatorLink, RobotRestart_OldBindingRefused_OperatorRebinds) {
   EXPECT_EQ(after.poll_input(7 * kMs), 1U);
 }
 
-TEST(UdpOperatorLink, RetiredTableFull_LinkRotatesTheNonce_CurrentOperatorRebinds) {
+TEST(OperatorLink, RetiredTableFull_LinkRotatesTheNonce_CurrentOperatorRebinds) {
   Link link;
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   std::uint64_t t = 0;
@@ -342,8 +342,8 @@ TEST(UdpOperatorLink, RetiredTableFull_LinkRotatesTheNonce_CurrentOperatorRebind
   }
 }
 
-TEST(UdpOperatorLink, OversizeEncodeErrorAndBoundedPoll) {
-  UdpLinkConfig c = loopback_config();
+TEST(OperatorLink, OversizeEncodeErrorAndBoundedPoll) {
+  LinkConfig c = loopback_config();
   c.max_datagrams_per_poll = 2;
   Link link;
   ASSERT_EQ(link.open(c, auth(), kRobotNonce), LinkStatus::kOk);
