@@ -65,6 +65,8 @@ std::string apply_one(const Setting& s, std::array<JointSlot, kRos2StateJoints>&
       topic = &names.scan_topic;
     } else if (which == "cmd_vel") {
       topic = &names.cmd_vel_topic;
+    } else if (which == "camera") {
+      topic = &names.camera_topic;
     } else {
       for (Ros2Controller& c : names.controllers) {
         if (which == c.key) {
@@ -73,7 +75,7 @@ std::string apply_one(const Setting& s, std::array<JointSlot, kRos2StateJoints>&
       }
     }
     if (topic == nullptr) {
-      return bad(s, "unknown ROS 2 topic (joint_states, odom, scan, cmd_vel or a controller)");
+      return bad(s, "unknown ROS 2 topic (joint_states, odom, scan, cmd_vel, camera or a controller)");
     }
     if (s.value.front() != '/' || s.value.size() < 2 || !plain_name(s.value)) {
       return bad(s, std::string("'").append(s.value).append("' is not an absolute ROS name"));
@@ -150,6 +152,9 @@ Ros2Names default_ros2_names() {
   n.odom_topic = "/mobile_base_controller/odom";
   n.scan_topic = "/scan_raw";
   n.cmd_vel_topic = "/mobile_base_controller/cmd_vel_unstamped";
+  // The head's RGB camera as PAL's TIAGo publishes it, through image_transport's
+  // compressed plugin (JPEG by default).
+  n.camera_topic = "/head_front_camera/rgb/image_raw/compressed";
   return n;
 }
 

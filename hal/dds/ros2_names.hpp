@@ -54,6 +54,9 @@ struct Ros2Names {
   std::string odom_topic;          ///< nav_msgs/Odometry from mobile_base_controller
   std::string scan_topic;          ///< sensor_msgs/LaserScan, the base laser (unfiltered)
   std::string cmd_vel_topic;       ///< geometry_msgs/Twist to mobile_base_controller
+  /// sensor_msgs/CompressedImage of the head camera (image_transport's compressed topic),
+  /// forwarded to the operator page; "/head_front_camera/rgb/image_raw/compressed".
+  std::string camera_topic;
   /// How far past the next tick each trajectory's single point lies [s]: the controller
   /// reaches the point one tick plus this after it receives it, so a command arriving late
   /// by less than the lookahead still finds the arm moving towards the previous one.
@@ -64,7 +67,7 @@ struct Ros2Names {
 Ros2Names default_ros2_names();
 
 /// Applies every `ros2.*` setting of `settings` (and `robot.lookahead_s`) to `names`. Keys:
-/// ros2.topic.{joint_states,odom,scan,cmd_vel} (absolute ROS names), ros2.controller.<part>
+/// ros2.topic.{joint_states,odom,scan,cmd_vel,camera} (absolute ROS names), ros2.controller.<part>
 /// (a controller's name; its topic follows), ros2.joint.<PAL's joint name> (the joint's name
 /// on this robot). Other `robot.*` and `unitree.*` settings are not this binding's and are
 /// left alone. Returns an empty string, or one line naming the setting's `where`.

@@ -75,7 +75,7 @@ TEST(Ros2Settings, UnknownKey_IsAnErrorNamingWhere) {
   Ros2Names n = default_ros2_names();
   EXPECT_EQ(apply_ros2_settings({at("ros2.topic.scna", "/scan")}, n),
             "params.txt:3: ros2.topic.scna: unknown ROS 2 topic (joint_states, odom, scan, "
-            "cmd_vel or a controller)");
+            "cmd_vel, camera or a controller)");
   EXPECT_EQ(apply_ros2_settings({at("ros2.speed", "1")}, n),
             "params.txt:3: ros2.speed: unknown ROS 2 setting (ros2.topic.*, ros2.controller.*, "
             "ros2.joint.*)");

@@ -1,5 +1,6 @@
 teleop_add_test(test_hal_linux SOURCES
   operator_link_test.cpp
+  page_port_test.cpp
   sodium_hmac_test.cpp
   key_file_test.cpp)
 if(CMAKE_CROSSCOMPILING)

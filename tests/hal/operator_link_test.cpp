@@ -175,7 +175,10 @@ TEST(OperatorLink, Handshake_ThenInputAccepted) {
   ASSERT_EQ(link.open(loopback_config(), auth(), kRobotNonce), LinkStatus::kOk);
   Operator vr(0x1111222233334444ULL);
   handshake(link, vr, 0);
-  EXPECT_EQ(vr.status().estop, io::EstopState::kLatched) << "the answer is a full status";
+  // The answer binds (it carries the nonce) but tells nothing of the robot: a recorded
+  // handshake packet would pass the tag again and again, for anyone who replays it.
+  EXPECT_EQ(vr.status().estop, io::EstopState::kClear) << "the answer is a blank status";
+  EXPECT_EQ(vr.status().tick, 0U);
   vr.send(2 * kMs, link.local_port(), 0.75);
   EXPECT_EQ(link.poll_input(3 * kMs), 1U);
   ASSERT_TRUE(link.has_input());

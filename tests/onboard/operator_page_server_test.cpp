@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <filesystem>
@@ -16,7 +17,9 @@
 
 #include "firmware/io/operator_input.hpp"
 #include "firmware/io/status.hpp"
+#include "firmware/protocol/byte_codec.hpp"
 #include "firmware/protocol/operator_sender.hpp"
+#include "hal/linux/camera_frame.hpp"
 #include "hal/linux/onboard/operator_page_server.hpp"
 #include "hal/linux/operator_link.hpp"
 #include "hal/linux/sodium_hmac.hpp"
@@ -94,7 +97,7 @@ class PageServerTest : public ::testing::Test {
     ASSERT_TRUE(files_.ok());
     ASSERT_TRUE(clients_.ok());
     std::string error;
-    server_ = start_operator_page_server(cfg, error);
+    server_ = start_operator_page_server(cfg, robot_auth_, frames_, error);
     ASSERT_NE(server_, nullptr) << error;
     hal::LinkConfig lc;
     lc.bind_address = "127.0.0.1";
@@ -147,6 +150,7 @@ class PageServerTest : public ::testing::Test {
   }
 
   PageFiles files_;
+  hal::FrameMailbox frames_;
   PageClients clients_;
   std::unique_ptr<OperatorPageServer> server_;
   const Auth robot_auth_{key(1)};
@@ -295,6 +299,75 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
   EXPECT_EQ(replayer.close_code, 4002);
 }
 
+/// The start of a 16 x 8 PNG: what the frame's sniffing reads.
+Bytes png_start() {
+  Bytes b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+             0,    0,   0,   16,  0,    0,    0,    8};
+  for (int i = 0; i < 100; ++i) {
+    b.push_back(static_cast<std::uint8_t>(i));
+  }
+  return b;
+}
+
+bool is_frame(const Bytes& m) {
+  return m.size() >= 4 && m[0] == 'T' && m[1] == 'O' && m[2] == 'P' && m[3] == 'C';
+}
+
+TEST_F(PageServerTest, CameraPictures_GoTaggedAndBound_ToTheAcceptedOperatorOnly) {
+  const Bytes picture = png_start();
+  // A page without the key is connected, and the camera runs: it gets no picture.
+  PageClient& stranger = clients_.connect(server_->listen_port());
+  Sender forger(stranger_auth_, 0xbad);
+  std::uint64_t stamp = 1;
+  ASSERT_TRUE(clients_.pump([&] { return link_.guard_counters().bad_tag >= 20; }, kPumpMs, [&] {
+    if (stranger.open && stranger.to_send.empty()) {
+      clients_.send(stranger, packet(forger));
+    }
+    ASSERT_TRUE(frames_.offer(picture, stamp++));
+    tick();
+  }));
+  for (const Bytes& m : stranger.binary) {
+    EXPECT_FALSE(is_frame(m));
+  }
+  clients_.close(stranger);
+  ASSERT_TRUE(clients_.pump([&] { return stranger.closed; }, kPumpMs, [&] { tick(); }));
+  // The operator's page, once bound and accepted, gets the pictures.
+  PageClient& c = clients_.connect(server_->listen_port());
+  Sender s(operator_auth_, 0xca3);
+  ASSERT_TRUE(drive_until_bound(c, s));
+  auto frame = [&c]() -> const Bytes* {
+    for (const Bytes& m : c.binary) {
+      if (is_frame(m)) {
+        return &m;
+      }
+    }
+    return nullptr;
+  };
+  ASSERT_TRUE(clients_.pump([&] { return frame() != nullptr; }, kPumpMs, [&] {
+    if (c.to_send.empty()) {
+      clients_.send(c, packet(s));
+    }
+    (void)frames_.offer(picture, stamp++);
+    tick();
+  }));
+  const Bytes& f = *frame();
+  ASSERT_EQ(f.size(), hal::kFrameHeaderBytes + picture.size() + hal::kFrameTagBytes);
+  EXPECT_EQ(f[4], 2);                                                  // version
+  EXPECT_EQ(f[5], static_cast<std::uint8_t>(hal::ImageFormat::kPng));  // format
+  EXPECT_EQ(protocol::get_u32(f, 8), f.size());
+  EXPECT_EQ(protocol::get_u64(f, 12), kRobotNonce);
+  EXPECT_GE(protocol::get_u64(f, 20), 1U);
+  EXPECT_EQ(protocol::get_u64(f, 36), 0xca3U);
+  EXPECT_EQ(protocol::get_u16(f, 44), 16);
+  EXPECT_EQ(protocol::get_u16(f, 46), 8);
+  EXPECT_TRUE(std::equal(picture.begin(), picture.end(), f.begin() + hal::kFrameHeaderBytes));
+  const std::span<const std::uint8_t> all(f);
+  const std::size_t body = f.size() - hal::kFrameTagBytes;
+  EXPECT_TRUE(operator_auth_.verify(all.first(body), all.subspan(body).first<16>()));
+  EXPECT_FALSE(stranger_auth_.verify(all.first(body), all.subspan(body).first<16>()));
+  EXPECT_GE(server_->counters().frames, 1U);
+}
+
 TEST_F(PageServerTest, CrossSiteOrigin_OrAnotherPath_CannotOpenTheLink) {
   // libwebsockets' client writes "http://" before the origin it is given, so these are the
   // origins http://https://evil.example and http://127.0.0.1:PORT (a plain-HTTP page on the
@@ -326,32 +399,36 @@ TEST_F(PageServerTest, OversizeMessage_IsCountedAsOnUdp_AndGarbageByTheGuard) {
 }
 
 TEST(PageServerStart, MissingFiles_AreOneLineErrors) {
+  const Auth auth(key(1));
+  const auto frames = std::make_unique<hal::FrameMailbox>();
   PageFiles files;
   ASSERT_TRUE(files.ok());
   std::string error;
   PageServerConfig no_page = files.config();
   no_page.page_dir += "/nowhere";
-  EXPECT_EQ(start_operator_page_server(no_page, error), nullptr);
+  EXPECT_EQ(start_operator_page_server(no_page, auth, *frames, error), nullptr);
   EXPECT_NE(error.find("no operator page"), std::string::npos) << error;
   PageServerConfig no_cert = files.config();
   no_cert.tls_cert_file += ".missing";
-  EXPECT_EQ(start_operator_page_server(no_cert, error), nullptr);
+  EXPECT_EQ(start_operator_page_server(no_cert, auth, *frames, error), nullptr);
   EXPECT_NE(error.find("tools/keygen --tls"), std::string::npos) << error;
   PageServerConfig bad_cert = files.config();
   bad_cert.tls_cert_file = bad_cert.tls_key_file;  // a key is not a certificate
-  EXPECT_EQ(start_operator_page_server(bad_cert, error), nullptr);
+  EXPECT_EQ(start_operator_page_server(bad_cert, auth, *frames, error), nullptr);
   EXPECT_EQ(error.rfind("cannot serve", 0), 0U) << error;
 }
 
 TEST(PageServerStart, PortInUse_IsRefused) {
+  const Auth auth(key(1));
+  const auto frames = std::make_unique<hal::FrameMailbox>();
   PageFiles files;
   ASSERT_TRUE(files.ok());
   std::string error;
-  const auto first = start_operator_page_server(files.config(), error);
+  const auto first = start_operator_page_server(files.config(), auth, *frames, error);
   ASSERT_NE(first, nullptr) << error;
   PageServerConfig same = files.config();
   same.listen_port = first->listen_port();
-  EXPECT_EQ(start_operator_page_server(same, error), nullptr);
+  EXPECT_EQ(start_operator_page_server(same, auth, *frames, error), nullptr);
   EXPECT_EQ(error.rfind("cannot serve", 0), 0U) << error;
 }
 

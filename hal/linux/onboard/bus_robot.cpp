@@ -79,6 +79,8 @@ class BusRobot final : public BusRobotView {
   bool lost() const override { return lost_; }
   const BusCommand& last_command() const override { return last_; }
 
+  void set_frame_sink(hal::FrameMailbox* sink) override { bus_->set_frame_sink(sink); }
+
   std::string finish(const std::string& extra_json) override {
     bus_->flush();
     bus_->release();

@@ -195,6 +195,10 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
   const auto period_ns = static_cast<std::uint64_t>(std::llround(period_s * 1e9));
   TickTimer timer(o.clock, period_ns);
   std::string error;
+  // The camera's pictures on their way to the page: made before the robot side, whose
+  // middleware threads write into it, so that it outlives them.
+  const std::unique_ptr<hal::FrameMailbox> frames =
+      o.operator_page ? std::make_unique<hal::FrameMailbox>() : nullptr;
   std::unique_ptr<RobotSide> robot;
   SimRobotView* sim_view = nullptr;
   const BusRobotView* bus_view = nullptr;
@@ -247,12 +251,13 @@ int run_onboard(const std::vector<std::string>& args, std::ostream& out, std::os
     pc.tls_cert_file = o.tls_cert_file;
     pc.tls_key_file = o.tls_key_file;
     pc.page_dir = o.page_dir.empty() ? TELEOP_OPERATOR_PAGE_DIR : o.page_dir;
-    page = start_operator_page_server(pc, error);
+    page = start_operator_page_server(pc, auth, *frames, error);
     if (page == nullptr) {
       err << "teleop_onboard: " << error << "\n";
       return error.rfind("cannot serve", 0) == 0 ? 1 : 2;
     }
     link->attach_page(&page->port());
+    robot->set_frame_sink(frames.get());
     out << "teleop_onboard: operator page on https://" << o.page_address << ":"
         << page->listen_port() << "/\n"
         << std::flush;

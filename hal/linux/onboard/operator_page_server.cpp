@@ -9,8 +9,11 @@
 #include <cstdio>
 #include <cstring>
 #include <thread>
+#include <vector>
 
+#include "firmware/protocol/byte_codec.hpp"
 #include "firmware/protocol/guard_verdict.hpp"
+#include "hal/linux/camera_frame.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 
 namespace teleop::onboard {
@@ -52,7 +55,14 @@ struct Connection {
 
 class PageServer final : public OperatorPageServer {
  public:
-  explicit PageServer(PageServerConfig config) : cfg_(std::move(config)) {}
+  PageServer(PageServerConfig config, const hal::SodiumHmac128& auth,
+             const hal::FrameMailbox& frames)
+      : cfg_(std::move(config)),
+        auth_(auth),
+        frames_(&frames),
+        image_(hal::FrameMailbox::kMaxBytes),
+        frame_tx_(LWS_PRE + hal::kFrameHeaderBytes + hal::FrameMailbox::kMaxBytes +
+                  hal::kFrameTagBytes) {}
 
   ~PageServer() override {
     if (context_ != nullptr) {
@@ -139,6 +149,7 @@ class PageServer final : public OperatorPageServer {
     c.ring_full = ring_full_.load();
     c.notices = notices_.load();
     c.statuses = statuses_.load();
+    c.frames = frames_sent_.load();
     return c;
   }
 
@@ -154,7 +165,8 @@ class PageServer final : public OperatorPageServer {
   static void on_housekeeping(lws_sorted_usec_list_t* sul) {
     // The sul is the first member of its holder, whose second is the server.
     PageServer* self = reinterpret_cast<Housekeeping*>(sul)->self;
-    if (self->owner_wsi_ != nullptr && self->notice_due(*self->owner_)) {
+    if (self->owner_wsi_ != nullptr &&
+        (self->notice_due(*self->owner_) || self->frame_due(*self->owner_))) {
       lws_callback_on_writable(self->owner_wsi_);
     }
     lws_sul_schedule(self->context_, 0, &self->housekeeping_.sul, &PageServer::on_housekeeping,
@@ -300,10 +312,18 @@ class PageServer final : public OperatorPageServer {
         return -1;
       }
       statuses_.fetch_add(1);
+      // What the page is bound to, for the camera pictures: the robot nonce and the operator
+      // session of the newest status.
+      bound_nonce_ = protocol::get_u64(m->view(), 8);
+      bound_session_ = protocol::get_u64(m->view(), 32);
+      bound_connection_ = c.id;
       if (!port_.outbound.empty()) {
         lws_callback_on_writable(wsi);
       }
       return 0;
+    }
+    if (frame_due(c) && lws_send_pipe_choked(wsi) == 0) {
+      return send_frame(wsi);
     }
     if (notice_due(c)) {
       protocol::Verdict last{};
@@ -321,6 +341,39 @@ class PageServer final : public OperatorPageServer {
         return -1;
       }
     }
+    return 0;
+  }
+
+  /// A picture goes only to an owner whose packets are being accepted, bound by a status.
+  bool frame_due(const Connection& c) const {
+    std::uint32_t accepted_ms = 0;
+    const std::uint32_t now = now_ms();
+    const auto period_ms = static_cast<std::uint32_t>(1000.0 / cfg_.frame_rate_hz);
+    return bound_connection_ == c.id && port_.last_accepted(c.id, accepted_ms) &&
+           now - accepted_ms < cfg_.owner_idle_ms &&
+           (!has_sent_frame_ || now - last_frame_ms_ >= period_ms) &&
+           frames_->sequence() != frame_seen_;
+  }
+
+  int send_frame(lws* wsi) {
+    std::uint64_t stamp = 0;
+    const std::size_t n = frames_->take(frame_seen_, image_, stamp);
+    if (n == 0) {
+      return 0;
+    }
+    const hal::FrameHeader h{bound_nonce_, ++frame_counter_, hal::monotonic_ns(), bound_session_};
+    const std::span<std::uint8_t> out(frame_tx_.data() + LWS_PRE, frame_tx_.size() - LWS_PRE);
+    const std::size_t size =
+        hal::encode_camera_frame(std::span<const std::uint8_t>(image_.data(), n), h, auth_, out);
+    has_sent_frame_ = true;
+    last_frame_ms_ = now_ms();
+    if (size == 0) {
+      return 0;  // neither JPEG nor PNG: the robot side already counts such pictures
+    }
+    if (lws_write(wsi, out.data(), size, LWS_WRITE_BINARY) < static_cast<int>(size)) {
+      return -1;
+    }
+    frames_sent_.fetch_add(1);
     return 0;
   }
 
@@ -364,6 +417,17 @@ class PageServer final : public OperatorPageServer {
   }
 
   PageServerConfig cfg_;
+  const hal::SodiumHmac128& auth_;
+  const hal::FrameMailbox* frames_;
+  std::vector<std::uint8_t> image_;            // the picture being sent
+  std::vector<std::uint8_t> frame_tx_;         // its message, after LWS_PRE
+  std::uint64_t frame_seen_ = 0;
+  std::uint64_t frame_counter_ = 0;
+  std::uint32_t last_frame_ms_ = 0;
+  bool has_sent_frame_ = false;
+  std::uint64_t bound_nonce_ = 0;
+  std::uint64_t bound_session_ = 0;
+  std::uint32_t bound_connection_ = 0;
   std::string www_;
   std::string three_;
   std::string registry_;
@@ -394,13 +458,20 @@ class PageServer final : public OperatorPageServer {
   std::atomic<std::uint32_t> ring_full_{0};
   std::atomic<std::uint32_t> notices_{0};
   std::atomic<std::uint32_t> statuses_{0};
+  std::atomic<std::uint32_t> frames_sent_{0};
 };
 
 }  // namespace
 
 std::unique_ptr<OperatorPageServer> start_operator_page_server(const PageServerConfig& config,
+                                                               const hal::SodiumHmac128& auth,
+                                                               const hal::FrameMailbox& frames,
                                                                std::string& error) {
-  auto server = std::make_unique<PageServer>(config);
+  if (!(config.frame_rate_hz > 0.0 && config.frame_rate_hz <= 60.0)) {
+    error = "the camera's rate to the page must be in (0, 60] Hz";
+    return nullptr;
+  }
+  auto server = std::make_unique<PageServer>(config, auth, frames);
   if (!server->start(error)) {
     return nullptr;
   }

@@ -11,12 +11,19 @@
 // page shows; once it is not, the next connection takes the slot and the old owner is
 // closed with 4002. A stranger without the key can therefore hold the slot for the grace
 // time only, and a recorder replaying packets never (a replay is never accepted).
+//
+// The robot's camera pictures (FrameMailbox, filled by the robot side) go to the owner as
+// tagged "TOPC" messages (hal/linux/camera_frame.hpp), only while one of its packets was
+// accepted within owner_idle_ms, at most frame_rate_hz, and never while the connection is
+// still sending the previous one.
 
 #include <cstdint>
 #include <memory>
 #include <string>
 
+#include "hal/linux/frame_mailbox.hpp"
 #include "hal/linux/page_port.hpp"
+#include "hal/linux/sodium_hmac.hpp"
 
 namespace teleop::onboard {
 
@@ -30,6 +37,7 @@ struct PageServerConfig {
   std::uint32_t handshake_grace_ms = 2000;  ///< a new owner's time to be accepted [ms]
   std::uint32_t owner_idle_ms = 1000;       ///< the owner is live this long after an accept [ms]
   std::uint32_t notice_period_ms = 1000;    ///< least time between rejection notices [ms]
+  double frame_rate_hz = 10.0;              ///< camera pictures to the page at most [1/s]
 };
 
 /// What the server saw since it started (read from any thread; each is a snapshot).
@@ -41,6 +49,7 @@ struct PageServerCounters {
   std::uint32_t ring_full = 0;    ///< messages dropped: the tick had not taken the last 63
   std::uint32_t notices = 0;      ///< rejection notices sent to the owner
   std::uint32_t statuses = 0;     ///< status packets written to the owner
+  std::uint32_t frames = 0;       ///< camera pictures written to the owner
 };
 
 class OperatorPageServer {
@@ -54,8 +63,12 @@ class OperatorPageServer {
 };
 
 /// Checks the files, starts the server and its thread; nullptr with `error` set (one line
-/// for the user) when the page, the certificate or the port is not usable.
+/// for the user) when the page, the certificate or the port is not usable. `auth` (the link
+/// key, which tags the camera pictures) and `frames` (where the robot side puts them) must
+/// outlive the server.
 std::unique_ptr<OperatorPageServer> start_operator_page_server(const PageServerConfig& config,
+                                                               const hal::SodiumHmac128& auth,
+                                                               const hal::FrameMailbox& frames,
                                                                std::string& error);
 
 }  // namespace teleop::onboard

@@ -11,7 +11,7 @@
 
 namespace teleop::onboard {
 
-inline std::array<std::pair<const char*, std::uint32_t>, 7> page_counter_list(
+inline std::array<std::pair<const char*, std::uint32_t>, 8> page_counter_list(
     const PageServerCounters& c) {
   return {{{"connections", c.connections},
            {"refused", c.refused},
@@ -19,7 +19,8 @@ inline std::array<std::pair<const char*, std::uint32_t>, 7> page_counter_list(
            {"bad_upgrade", c.bad_upgrade},
            {"ring_full", c.ring_full},
            {"notices", c.notices},
-           {"statuses", c.statuses}}};
+           {"statuses", c.statuses},
+           {"frames", c.frames}}};
 }
 
 /// The "page" member of measures.json (two-space indented, no trailing comma).

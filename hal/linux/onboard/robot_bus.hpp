@@ -12,6 +12,7 @@
 #include "firmware/io/command.hpp"
 #include "firmware/io/robot_state.hpp"
 #include "firmware/io/tick_record.hpp"
+#include "hal/linux/frame_mailbox.hpp"
 
 namespace teleop::onboard {
 
@@ -55,6 +56,9 @@ class RobotBus {
   virtual std::string describe() const = 0;
   /// A JSON object member ("\"bus\": {...}") of the middleware's counters for measures.json.
   virtual std::string counters_json() const = 0;
+  /// Where the robot's camera pictures go (RobotSide::set_frame_sink); a bus without a
+  /// camera topic ignores it.
+  virtual void set_frame_sink(hal::FrameMailbox* /*sink*/) {}
 };
 
 }  // namespace teleop::onboard

@@ -8,6 +8,7 @@
 
 #include "firmware/io/operator_input.hpp"
 #include "firmware/io/status.hpp"
+#include "hal/linux/frame_mailbox.hpp"
 
 namespace teleop::onboard {
 
@@ -27,6 +28,10 @@ class RobotSide {
   /// `extra_json` (JSON members, e.g. the link's counters) to the report. Returns an empty
   /// string on success, else one line naming what could not be written.
   virtual std::string finish(const std::string& extra_json) = 0;
+  /// Where the robot's camera pictures go from now on (the operator page), from the robot
+  /// side's own threads, never the tick's; nullptr: nowhere. A robot side without a camera
+  /// ignores it. Call before the first tick.
+  virtual void set_frame_sink(hal::FrameMailbox* /*sink*/) {}
 };
 
 }  // namespace teleop::onboard

@@ -7,11 +7,13 @@
 #include "hal/dds/core_tick.hpp"
 #include "hal/dds/dds_domain.hpp"
 #include "hal/dds/latest_sample.hpp"
+#include "hal/dds/listened_reader.hpp"
 #include "hal/dds/publisher_thread.hpp"
 #include "hal/dds/qos.hpp"
 #include "hal/dds/ros2_messages.hpp"
 #include "hal/dds/ros2_names.hpp"
 #include "hal/dds/topic_writer.hpp"
+#include "hal/linux/camera_frame.hpp"
 
 namespace teleop::onboard {
 
@@ -107,6 +109,7 @@ class Ros2Bus final : public RobotBus {
     joints_.close();
     odom_.close();
     scan_.close();
+    camera_.close();
   }
 
   std::string open(const dds::BusConfig& config) {
@@ -155,6 +158,11 @@ class Ros2Bus final : public RobotBus {
                        dds::kLatestCommandQos);
     }
     if (err.empty()) {
+      err = camera_.open(participant_, dds::dds_topic_name(names_.camera_topic),
+                         sensor_msgs_msg_dds__CompressedImage__desc, dds::kRosSensorQos,
+                         &Ros2Bus::on_camera, this);
+    }
+    if (err.empty()) {
       publisher_.start();
     }
     return err;
@@ -188,6 +196,10 @@ class Ros2Bus final : public RobotBus {
     out.state.scan = scan_frame_;
     out.stamp_ns = joint_frame_.stamp_ns;
     return true;
+  }
+
+  void set_frame_sink(hal::FrameMailbox* sink) override {
+    frame_sink_.store(sink, std::memory_order_release);
   }
 
   bool wait_state(std::chrono::milliseconds timeout) override {
@@ -248,6 +260,11 @@ class Ros2Bus final : public RobotBus {
         .append(reader("odom", o))
         .append(", ")
         .append(reader("scan", s))
+        .append(", \"camera\": {\"received\": ")
+        .append(std::to_string(camera_received_.load(std::memory_order_relaxed)))
+        .append(", \"refused\": ")
+        .append(std::to_string(camera_refused_.load(std::memory_order_relaxed)))
+        .append("}")
         .append(", \"stale_odometry\": ")
         .append(std::to_string(stale_odom_.load(std::memory_order_relaxed)))
         .append(", \"published\": ")
@@ -285,6 +302,29 @@ class Ros2Bus final : public RobotBus {
   }
 
  private:
+  /// DDS's thread: each picture straight into the page's mailbox (never near the tick).
+  static void on_camera(dds_entity_t reader, void* arg) {
+    auto* self = static_cast<Ros2Bus*>(arg);
+    dds::take_each(reader, [self](const void* sample) {
+      const auto& m = *static_cast<const sensor_msgs_msg_dds__CompressedImage_*>(sample);
+      self->camera_received_.fetch_add(1, std::memory_order_relaxed);
+      hal::FrameMailbox* sink = self->frame_sink_.load(std::memory_order_acquire);
+      if (sink == nullptr) {
+        return;
+      }
+      constexpr std::uint64_t kNsPerS = 1000000000U;
+      const std::uint64_t stamp =
+          m.header.stamp.sec < 0 ? 0
+                                 : static_cast<std::uint64_t>(m.header.stamp.sec) * kNsPerS +
+                                       m.header.stamp.nanosec;
+      const std::span<const std::uint8_t> bytes(m.data._buffer, m.data._length);
+      if (hal::sniff_image(bytes).format == hal::ImageFormat::kUnknown ||
+          !sink->offer(bytes, stamp)) {
+        self->camera_refused_.fetch_add(1, std::memory_order_relaxed);
+      }
+    });
+  }
+
   dds::Ros2Names names_;
   std::uint32_t domain_id_ = 0;
   ReaderContext ctx_;
@@ -294,6 +334,10 @@ class Ros2Bus final : public RobotBus {
   dds::LatestSample<JointFrame> joints_;
   dds::LatestSample<OdomFrame> odom_;
   dds::LatestSample<io::RangeScan<double>> scan_;
+  dds::ListenedReader camera_;
+  std::atomic<hal::FrameMailbox*> frame_sink_{nullptr};
+  std::atomic<std::uint64_t> camera_received_{0};
+  std::atomic<std::uint64_t> camera_refused_{0};
   std::array<dds::TopicWriter, dds::kRos2Parts> trajectories_;
   dds::TopicWriter twist_;
   dds::TopicWriter tick_;
