@@ -115,7 +115,12 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     so.seed = o.seed;
     so.lockstep = o.lockstep;
     so.idle_timeout_s = o.idle_timeout_s;
+    so.camera_hz = o.camera_hz;
     return run_serve(so, out, err);
+  }
+  if (o.camera_hz > 0.0) {
+    err << "host_sim: --camera publishes on the robot's middleware (only with --serve ros2)\n";
+    return 2;
   }
   if (!params.middleware.empty()) {
     err << "host_sim: " << params.middleware.front().where << ": '"

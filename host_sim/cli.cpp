@@ -279,6 +279,7 @@ std::string usage() {
          "                [--param NAME=VALUE]... [--list-params] [--help]\n"
          "       host_sim --serve ros2|unitree [--scene NAME] [--domain N]\n"
          "                [--dds default|loopback|IFACE] [--clock wall|sim] [--idle-timeout S]\n"
+         "                [--camera HZ]\n"
          "                [--seconds S] [--seed N] [--out DIR] [--params FILE] [--param ...]\n"
          "Runs a scene of the simulated home headless with a scripted (or recorded) VR\n"
          "operator driving the control core; writes log.csv, measures.json, topdown.png and\n"
@@ -291,7 +292,8 @@ std::string usage() {
          "not be written, 2 for a bad argument or input file. --serve runs the scene's robot on\n"
          "its own middleware (ros2: TIAGo's ROS 2 topics; unitree: G1's Unitree SDK2 topics)\n"
          "with no core inside, for teleop_onboard --robot to drive; --clock sim steps once per\n"
-         "answer of the core. See docs/host_sim.md, docs/control-loop.md and\n"
+         "answer of the core; --camera HZ (ros2) publishes the top-down view as the head\n"
+         "camera's compressed image, HZ per simulated second. See docs/host_sim.md, docs/control-loop.md and\n"
          "docs/robot-integration.md.\n";
 }
 
@@ -321,7 +323,8 @@ CliParse parse_cli(const std::vector<std::string>& args) {
     }
     static const std::vector<std::string> kValued{
         "--scene",  "--operator", "--seconds", "--seed", "--out",   "--profile",     "--param",
-        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout"};
+        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout",
+        "--camera"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }
@@ -382,6 +385,12 @@ CliParse parse_cli(const std::vector<std::string>& args) {
         return fail("--idle-timeout wants seconds in (0, 3600], got '" + v + "'");
       }
       p.options.idle_timeout_s = s;
+    } else if (a == "--camera") {
+      double hz = 0.0;
+      if (!parse_double(v, hz) || hz < 0.0 || hz > 30.0) {
+        return fail("--camera wants pictures per second in [0, 30], got '" + v + "'");
+      }
+      p.options.camera_hz = hz;
     } else if (a == "--profile") {
       if (!contains(profile_names(), v)) {
         return fail("unknown profile '" + v + "' (tiago or g1)");

@@ -29,6 +29,7 @@ struct CliOptions {
   std::string dds_mode = "default";     ///< --dds default|loopback|INTERFACE
   bool lockstep = false;                ///< --clock sim (for --serve)
   double idle_timeout_s = 10.0;         ///< --idle-timeout [s] (for --serve --clock sim)
+  double camera_hz = 0.0;  ///< --camera HZ: --serve ros2 publishes the top-down view (0: off)
 };
 
 struct CliParse {

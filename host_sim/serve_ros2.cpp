@@ -144,6 +144,10 @@ class Ros2ServeBus final : public ServeBus {
                         &twist_ctx_);
     }
     if (err.empty()) {
+      err = camera_out_.open(participant_, dds::dds_topic_name(names_.camera_topic),
+                             sensor_msgs_msg_dds__CompressedImage__desc, dds::kRosSensorQos);
+    }
+    if (err.empty()) {
       err = ticks_.open(participant_);
     }
     return err;
@@ -184,6 +188,24 @@ class Ros2ServeBus final : public ServeBus {
     return any;
   }
 
+  /// image_transport's compressed format: the picture's own bytes, "png" in `format`.
+  bool publish_camera(const std::string& png, std::uint64_t stamp_ns) override {
+    if (png.empty()) {
+      return true;  // asked only whether there is a camera topic: there is
+    }
+    sensor_msgs_msg_dds__CompressedImage_ m{};
+    constexpr std::uint64_t kNsPerS = 1000000000U;
+    m.header.stamp.sec = static_cast<std::int32_t>(stamp_ns / kNsPerS);
+    m.header.stamp.nanosec = static_cast<std::uint32_t>(stamp_ns % kNsPerS);
+    m.header.frame_id = const_cast<char*>("head_front_camera_rgb_optical_frame");
+    m.format = const_cast<char*>("png");
+    m.data._length = static_cast<std::uint32_t>(png.size());
+    m.data._maximum = m.data._length;
+    m.data._buffer = reinterpret_cast<std::uint8_t*>(const_cast<char*>(png.data()));
+    m.data._release = false;
+    return camera_out_.write(&m);
+  }
+
   bool take_tick(ServedTick& tick) override { return ticks_.take(tick); }
   bool wait_tick(std::chrono::milliseconds timeout) override { return ticks_.wait(timeout); }
 
@@ -203,6 +225,7 @@ class Ros2ServeBus final : public ServeBus {
   dds::TopicWriter joints_out_;
   dds::TopicWriter odom_out_;
   dds::TopicWriter scan_out_;
+  dds::TopicWriter camera_out_;
   std::array<PartContext, dds::kRos2Parts> part_ctx_{};
   std::array<dds::LatestSample<io::Command<double>>, dds::kRos2Parts> parts_;
   TwistContext twist_ctx_;

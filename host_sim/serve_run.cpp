@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -211,6 +212,18 @@ int run_serve(const ServeOptions& o, std::ostream& out, std::ostream& err) {
   out << "host_sim: serving " << bus->describe() << " (" << (o.lockstep ? "sim" : "wall")
       << " clock, scene " << scene->name << ")\n"
       << std::flush;
+  if (o.camera_hz > 0.0 && !bus->publish_camera(std::string(), 0)) {
+    err << "host_sim: --camera: --serve " << o.robot << " has no camera topic here\n";
+    return 2;
+  }
+  // The top-down view every this many ticks, on simulated time (so a sim-clock run is the
+  // same whatever the machine's speed).
+  const std::uint64_t camera_every =
+      o.camera_hz > 0.0
+          ? std::max<std::uint64_t>(
+                1, static_cast<std::uint64_t>(std::llround(1.0 / (o.camera_hz * view->period_s()))))
+          : 0;
+  std::uint64_t steps = 0;
   WallPacer pacer(view->period_s());
   std::string ended = "time cap";
   for (;;) {
@@ -224,6 +237,12 @@ int run_serve(const ServeOptions& o, std::ostream& out, std::ostream& err) {
     if (view->idle()) {
       ended = "idle timeout (no core answered)";
       break;
+    }
+    ++steps;
+    if (camera_every != 0 && steps % camera_every == 0) {
+      const auto stamp = static_cast<std::uint64_t>(
+          std::llround(static_cast<double>(steps) * view->period_s() * 1e9));
+      (void)bus->publish_camera(topdown_png(sim), stamp);
     }
     if (!o.lockstep) {
       pacer.wait();

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include "hal/dds/ros2_messages.hpp"
 #include "hal/dds/ros2_names.hpp"
 #include "hal/dds/topic_writer.hpp"
+#include "hal/linux/frame_mailbox.hpp"
 #include "host_sim/serve_factory.hpp"
 #include "tests/dds/dds_test_support.hpp"
 #include "tests/dds/ros2_samples.hpp"
@@ -463,6 +465,43 @@ TEST(Ros2Serve, OnboardBusAndServedRobot_CloseTheLoop) {
   EXPECT_DOUBLE_EQ(cmd.torso_lift_m, 0.15);
   EXPECT_DOUBLE_EQ(cmd.base.vx_mps, 0.3);
   EXPECT_DOUBLE_EQ(cmd.base.wz_radps, 0.5);
+}
+
+TEST(Ros2Serve, CameraPictures_ReachTheBussSink_AndNonImagesAreRefused) {
+  std::string error;
+  std::unique_ptr<host_sim::ServeBus> serve = host_sim::make_ros2_serve_bus(config(54), error);
+  ASSERT_NE(serve, nullptr) << error;
+  std::unique_ptr<RobotBus> bus = open_bus(config(54));
+  ASSERT_NE(bus, nullptr);
+  const auto sink = std::make_unique<hal::FrameMailbox>();
+  bus->set_frame_sink(sink.get());
+  std::string png = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                     0,      0,   0,   32,  0,    0,    0,      24};
+  png.append(200, 'x');
+  std::uint64_t stamp = 0;
+  ASSERT_TRUE(dds::test::wait_until([&] {
+    stamp += 1'000'000'000ULL;
+    EXPECT_TRUE(serve->publish_camera(png, stamp));
+    return sink->sequence() > 0;
+  }));
+  std::vector<std::uint8_t> got(hal::FrameMailbox::kMaxBytes);
+  std::uint64_t seen = 0;
+  std::uint64_t got_stamp = 0;
+  const std::size_t n = sink->take(seen, got, got_stamp);
+  ASSERT_EQ(n, png.size());
+  EXPECT_TRUE(std::equal(png.begin(), png.end(), got.begin(),
+                         [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; }));
+  EXPECT_EQ(got_stamp % 1'000'000'000ULL, 0U);
+  // Something that is neither JPEG nor PNG never reaches the page.
+  const std::uint64_t before = sink->sequence();
+  ASSERT_TRUE(dds::test::wait_until([&] {
+    EXPECT_TRUE(serve->publish_camera("not a picture at all", stamp));
+    const std::string j = bus->counters_json();
+    const std::size_t at = j.find(R"("camera": {)");
+    const std::string camera = at == std::string::npos ? "" : j.substr(at, j.find('}', at) - at);
+    return !camera.empty() && camera.find(R"("refused": 0)") == std::string::npos;
+  }));
+  EXPECT_EQ(sink->sequence(), before);
 }
 
 }  // namespace

@@ -105,9 +105,15 @@ ChainResult run_chain(const Chain& c, const fs::path& dir) {
             0)
       << hs_err.str();
   const std::string domain = std::to_string(c.domain);
-  ChildProcess served({TELEOP_HOST_SIM_EXE, "--serve", c.robot, "--scene", c.scene, "--domain",
-                       domain, "--dds", "loopback", "--clock", "sim", "--seconds", seconds,
-                       "--idle-timeout", "20", "--out", (dir / "served").string()});
+  std::vector<std::string> served_args = {
+      TELEOP_HOST_SIM_EXE, "--serve",        c.robot, "--scene", c.scene, "--domain",
+      domain,              "--dds",          "loopback", "--clock", "sim", "--seconds",
+      seconds,             "--idle-timeout", "20",    "--out",   (dir / "served").string()};
+  if (c.robot == "ros2") {
+    // The top-down view as the head camera, two pictures a simulated second.
+    served_args.insert(served_args.end(), {"--camera", "2"});
+  }
+  ChildProcess served(served_args);
   EXPECT_TRUE(served.started());
   EXPECT_NE(served.read_line(30000).find("serving"), std::string::npos);
   ChildProcess onboard({TELEOP_ONBOARD_EXE,
@@ -183,6 +189,13 @@ TEST(OnboardDdsProgram, Ros2_FourProcesses_AgreeWithTheInProcessRun) {
       << "the recording does the task";
   expect_agree(r.reference_json, r.served_json, 0.002);
   EXPECT_NE(r.onboard_json.find("\"losses\": 0"), std::string::npos) << r.onboard_json;
+  // The served camera's pictures reached the robot side (best effort: most of the 16).
+  const std::string camera = R"("camera": {"received": )";
+  const std::size_t at = r.onboard_json.find(camera);
+  ASSERT_NE(at, std::string::npos) << r.onboard_json;
+  EXPECT_GE(std::stoi(r.onboard_json.substr(at + camera.size())), 8) << r.onboard_json;
+  EXPECT_NE(r.onboard_json.find(R"("refused": 0}, "stale_odometry")", at), std::string::npos)
+      << r.onboard_json;
 }
 
 // No scene is done by the G1's scripted operator yet (its scenes are their own work): the

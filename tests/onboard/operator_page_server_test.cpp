@@ -264,7 +264,9 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
   // Every recorded packet reached the robot (a held-back one is another attack, bounded by
   // freshness); then the page closes.
   ASSERT_TRUE(clients_.pump([&] { return link_.counters().page_messages == recorded.size(); },
-                            kPumpMs, [&] { tick(); }));
+                            kPumpMs, [&] { tick(); }))
+      << link_.counters().page_messages << " of " << recorded.size() << ", ring full "
+      << server_->counters().ring_full << ", queued " << real.to_send.size();
   clients_.close(real);
   ASSERT_TRUE(clients_.pump([&] { return real.closed; }, kPumpMs, [&] { tick(); }));
   const std::uint32_t accepted = link_.guard_counters().accepted;
