@@ -168,7 +168,7 @@ export class DesktopRig {
     const value = (idx) => b(idx)?.value ?? 0;
     const pressed = (idx) => b(idx)?.pressed === true;
     const stick = i === 0 ? GAMEPAD.leftStick : GAMEPAD.rightStick;
-    const stickXY = gp ? [gp.axes?.[stick[0]] ?? 0, -(gp.axes?.[stick[1]] ?? 0)] : [0, 0];
+    const stickXY = gp ? [gp.axes?.[stick[0]] ?? 0, 0 - (gp.axes?.[stick[1]] ?? 0)] : [0, 0];
     const usePadKeys = padKeys[0] !== 0 || padKeys[1] !== 0;
     const pad = usePadKeys ? padKeys.map((v) => v / Math.hypot(...padKeys)) : stickXY;
     const gripButton = i === 0 ? GAMEPAD.leftGrip : GAMEPAD.rightGrip;

@@ -115,7 +115,7 @@ export function readHand(gamepad, mapping) {
   const pressed = (i) => b(i)?.pressed === true;
   const value = (i) => (b(i) ? b(i).value : 0);
   const axis = (i) => (i >= 0 && i < axes.length ? axes[i] : 0);
-  const pad = [axis(mapping.padX), -axis(mapping.padY)];
+  const pad = [axis(mapping.padX), 0 - axis(mapping.padY)];  // 0 - v: never -0
   const menuButton = mapping.menuButtons.some(pressed);
   const click = pressed(mapping.padButton);
   if (mapping.viveCentreMenu) {

@@ -72,6 +72,7 @@ export class Link {
     this.lastSendMs_ = null;
     this.rejected_ = null;  // {count, verdict, atMs}
     this.lastPacket_ = null;
+    this.pending_ = new Set();  // statuses and frames still being checked
     this.counters_ = { sent: 0, dropped: 0, encodeErrors: 0, ignored: 0, linkReports: 0,
                        connects: 0 };
   }
@@ -201,6 +202,11 @@ export class Link {
     };
   }
 
+  /** Resolves when every message received so far has been checked and handed on. */
+  whenIdle() {
+    return Promise.all([...this.pending_]).then(() => undefined);
+  }
+
   /** The last packet sent (Uint8Array) or null. */
   lastPacket() {
     return this.lastPacket_;
@@ -231,21 +237,26 @@ export class Link {
     const m = u32At(bytes);
     if (m === STATUS_MAGIC) {
       const rxNs = this.nowNs_();
-      this.session_.acceptStatus(bytes, rxNs).then(({ verdict, status }) => {
+      this.track_(this.session_.acceptStatus(bytes, rxNs).then(({ verdict, status }) => {
         if (verdict === StatusVerdict.ACCEPTED || verdict === StatusVerdict.REBOUND) {
           this.lastStatusMs_ = this.nowMs_();
           this.onStatus_(status, verdict);
         }
-      });
+      }));
     } else if (m === CAMERA_MAGIC) {
-      this.session_.acceptCamera(bytes).then(({ frame }) => {
+      this.track_(this.session_.acceptCamera(bytes).then(({ frame }) => {
         if (frame) {
           this.onCamera_(frame);
         }
-      });
+      }));
     } else {
       ++this.counters_.ignored;
     }
+  }
+
+  track_(p) {
+    const done = p.catch(() => {}).finally(() => this.pending_.delete(done));
+    this.pending_.add(done);
   }
 
   onText_(text) {

@@ -199,7 +199,7 @@ export function checkFrame(bytes, packetMagic, size) {
 }
 
 function poseInRange(p) {
-  return Array.isArray(p.position) && p.position.length === 3 &&
+  return p !== null && typeof p === 'object' && Array.isArray(p.position) && p.position.length === 3 &&
          Array.isArray(p.orientation) && p.orientation.length === 4 &&
          p.position.every((v) => inRangeF32(v, -MAX_POSITION_M, MAX_POSITION_M)) &&
          p.orientation.every((v) => inRangeF32(v, -MAX_QUAT_COMPONENT, MAX_QUAT_COMPONENT));
@@ -220,7 +220,8 @@ function handInRange(h) {
  * in the OpenXR stage frame (x right, y up, -z forward).
  */
 export function operatorInputInRange(input) {
-  return (input.device === Device.VIVE_WAND || input.device === Device.QUEST3) &&
+  return input !== null && typeof input === 'object' &&
+         (input.device === Device.VIVE_WAND || input.device === Device.QUEST3) &&
          poseInRange(input.head) && Array.isArray(input.hands) && input.hands.length === 2 &&
          handInRange(input.hands[0]) && handInRange(input.hands[1]);
 }

@@ -44,6 +44,12 @@ export class XrInput {
   constructor(registry = null) {
     this.registry_ = registry;
     this.mappings_ = new Map();
+    this.pending_ = new Set();
+  }
+
+  /** Resolves when every registry layout asked for so far has been read (or given up). */
+  whenMapped() {
+    return Promise.all([...this.pending_]).then(() => undefined);
   }
 
   /** Follows the session's input sources (controllers connected, swapped, put down). */
@@ -66,11 +72,13 @@ export class XrInput {
   add_(src) {
     this.mappings_.set(src, mappingFromLayout(detectDevice(src.profiles).kind, null));
     if (this.registry_) {
-      this.registry_.mappingFor(src.profiles, src.handedness).then((m) => {
+      const p = this.registry_.mappingFor(src.profiles, src.handedness).then((m) => {
         if (this.mappings_.has(src)) {
           this.mappings_.set(src, m);
         }
       });
+      this.pending_.add(p);
+      p.finally(() => this.pending_.delete(p));
     }
   }
 
