@@ -4,6 +4,8 @@
 // the values the vector describes. The page's tests (tools/operator/test/vectors.test.mjs)
 // check its JavaScript against the same files, so the two sides agree byte for byte.
 
+#include "tests/protocol/shared_vectors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -16,7 +18,6 @@
 #include "firmware/protocol/operator_sender.hpp"
 #include "firmware/protocol/status_packet.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "tests/protocol/shared_vectors.hpp"
 
 namespace teleop::protocol {
 namespace {

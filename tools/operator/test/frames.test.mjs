@@ -24,14 +24,13 @@ test('a yaw to the left in WebXR (about +y) is the same quaternion in the packet
   assert.deepEqual(poseFromTransform(transform([0, 0, 0], [0, s, 0, c])).orientation, [c, 0, s, 0]);
 });
 
-test('no pose, or an emulated position, is untracked', () => {
+test('no pose is untracked; a pose is tracked (valid), its position emulated or not', () => {
   assert.deepEqual(trackedPoseFromXRPose(null),
                    { tracked: false, position: [0, 0, 0], orientation: [1, 0, 0, 0] });
   const t = transform([1, 2, 3], [0, 0, 0, 1]);
-  assert.equal(trackedPoseFromXRPose({ transform: t, emulatedPosition: false }).tracked, true);
-  const emulated = trackedPoseFromXRPose({ transform: t, emulatedPosition: true });
-  assert.equal(emulated.tracked, false);
-  assert.deepEqual(emulated.position, [1, 2, 3]);
+  assert.deepEqual(trackedPoseFromXRPose({ transform: t, emulatedPosition: false }),
+                   { tracked: true, position: [1, 2, 3], orientation: [1, 0, 0, 0] });
+  assert.equal(trackedPoseFromXRPose({ transform: t, emulatedPosition: true }).tracked, true);
 });
 
 function button(v) {

@@ -27,14 +27,16 @@ class FakeWebSocket {
     this.sent = [];
     this.bufferedAmount = 0;
     this.closed = null;
+    this.readyState = 0;
     FakeWebSocket.all.push(this);
   }
   send(b) { this.sent.push(b); }
   close(code, reason) { this.closed = [code, reason]; }
   // The robot's side:
-  open() { this.onopen?.({}); }
+  open() { this.readyState = 1; this.onopen?.({}); }
   message(data) { this.onmessage?.({ data }); }
-  shut(code, reason = '') { this.onclose?.({ code, reason }); }
+  closing() { this.readyState = 2; }  // the robot's close frame arrived; onclose not yet
+  shut(code, reason = '') { this.readyState = 3; this.onclose?.({ code, reason }); }
 }
 
 
@@ -89,6 +91,13 @@ describe('Link', () => {
     assert.equal(readHeader(ws.sent[1]).counter, 2n);
     assert.equal(link.lastPacket(), ws.sent[1]);
     assert.equal(link.counters().sent, 2);
+  });
+
+  test('a socket already closing is not sent to', async () => {
+    ws.open();
+    ws.closing();
+    assert.equal(await link.sendInput(input), false);
+    assert.equal(ws.sent.length, 0);
   });
 
   test('a backed-up socket drops packets instead of queueing stale ones', async () => {

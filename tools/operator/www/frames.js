@@ -11,13 +11,15 @@ export function poseFromTransform(t) {
   return { position: [p.x, p.y, p.z], orientation: [q.w, q.x, q.y, q.z] };
 }
 
-/** An XRPose (or null: the runtime gave none) as a packet pose with its tracked bit. A pose
- *  whose position the runtime only estimates (emulatedPosition: a controller out of its
- *  cameras' view, a 3-DoF fallback) is not tracked: the core then holds that arm or the
- *  head, rather than follow a guess. */
+/** An XRPose (or null: the runtime gave none) as a packet pose with its tracked bit, which
+ *  means what io::TrackedPose::tracked means: the runtime gave a valid pose this frame
+ *  (OpenXR's "valid" location bits). A pose whose position the runtime only estimates
+ *  (emulatedPosition: a controller briefly out of its cameras' view, a 3-DoF headset) is
+ *  still valid: the head uses only its orientation, and a hand whose estimate jumps is
+ *  caught by the core's own tracking-jump check. */
 export function trackedPoseFromXRPose(xrPose) {
   if (!xrPose) {
     return { tracked: false, position: [0, 0, 0], orientation: [1, 0, 0, 0] };
   }
-  return { tracked: !xrPose.emulatedPosition, ...poseFromTransform(xrPose.transform) };
+  return { tracked: true, ...poseFromTransform(xrPose.transform) };
 }

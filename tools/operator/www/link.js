@@ -26,6 +26,9 @@ export const RECONNECT_MS = 1000;
 /** Packets are dropped rather than queued beyond this much unsent data [bytes]. */
 export const MAX_BUFFERED_BYTES = 16384;
 
+/** WebSocket.OPEN. */
+const WS_OPEN = 1;
+
 export const REJECTED_MESSAGE = 'the robot rejects our packets: wrong key?';
 
 /** Connection states. */
@@ -139,7 +142,7 @@ export class Link {
    */
   async sendInput(input) {
     const ws = this.ws_;
-    if (!ws || this.state_ !== LinkState.OPEN) {
+    if (!ws || this.state_ !== LinkState.OPEN || ws.readyState !== WS_OPEN) {
       return false;
     }
     if (ws.bufferedAmount > MAX_BUFFERED_BYTES) {
@@ -151,7 +154,8 @@ export class Link {
       ++this.counters_.encodeErrors;
       return false;
     }
-    if (this.ws_ !== ws || this.state_ !== LinkState.OPEN) {
+    // A close may have begun while the tag was computed (CLOSING: send would only complain).
+    if (this.ws_ !== ws || this.state_ !== LinkState.OPEN || ws.readyState !== WS_OPEN) {
       return false;
     }
     ws.send(r.bytes);
