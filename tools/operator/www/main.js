@@ -227,13 +227,19 @@ function onXrFrame(frame, refSpace) {
   }
 }
 
+// Loaded before any button is pressed: requestSession needs the click's user activation,
+// which a first module load inside the click could outlast.
+async function loadXrView() {
+  const { XrView } = await import('./xr_view.js');
+  app.xrView = new XrView($('panel'), onXrFrame, () => {
+    app.mode = 'desktop';
+  });
+}
+
 async function enterXr(mode) {
   try {
     if (!app.xrView) {
-      const { XrView } = await import('./xr_view.js');
-      app.xrView = new XrView($('panel'), onXrFrame, () => {
-        app.mode = 'desktop';
-      });
+      await loadXrView();
     }
     const session = await app.xrView.start(mode);
     app.xrInput.attach(session);
@@ -252,6 +258,13 @@ async function setupXr() {
   $('enter-ar').addEventListener('click', () => enterXr('immersive-ar'));
   if (app.xrModes.length === 0) {
     $('xr-message').textContent = 'no headset here: desktop mode (keys below)';
+    return;
+  }
+  try {
+    await loadXrView();
+  } catch (e) {
+    app.errors.push(`three.js: ${e.message}`);
+    $('xr-message').textContent = `the headset view cannot load: ${e.message}`;
   }
 }
 
