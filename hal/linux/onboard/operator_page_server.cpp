@@ -1,6 +1,7 @@
 #include "hal/linux/onboard/operator_page_server.hpp"
 
 #include <libwebsockets.h>
+#include <sodium.h>
 #include <openssl/ssl.h>
 #include <sys/stat.h>
 
@@ -38,6 +39,44 @@ bool is_file(const std::string& path) {
 bool is_dir(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/// " 'sha256-...'" for each inline script of the page (its import map): the page's own
+/// inline scripts run, and nothing injected into it does. False when the file is unreadable.
+bool inline_script_hashes(const std::string& index_html, std::string& out) {
+  std::FILE* f = std::fopen(index_html.c_str(), "rb");
+  if (f == nullptr) {
+    return false;
+  }
+  std::string html;
+  std::array<char, 4096> chunk{};
+  for (std::size_t n = 0; (n = std::fread(chunk.data(), 1, chunk.size(), f)) > 0;) {
+    html.append(chunk.data(), n);
+  }
+  std::fclose(f);
+  out.clear();
+  for (std::size_t at = html.find("<script"); at != std::string::npos;
+       at = html.find("<script", at + 1)) {
+    const std::size_t open_end = html.find('>', at);
+    const std::size_t close = html.find("</script>", open_end);
+    if (open_end == std::string::npos || close == std::string::npos) {
+      break;
+    }
+    if (html.substr(at, open_end - at).find("src=") != std::string::npos) {
+      continue;  // an external script: 'self' covers it
+    }
+    const std::string body = html.substr(open_end + 1, close - open_end - 1);
+    std::array<unsigned char, crypto_hash_sha256_BYTES> digest{};
+    crypto_hash_sha256(digest.data(), reinterpret_cast<const unsigned char*>(body.data()),
+                       body.size());
+    std::array<char, sodium_base64_ENCODED_LEN(crypto_hash_sha256_BYTES,
+                                               sodium_base64_VARIANT_ORIGINAL)>
+        b64{};
+    sodium_bin2base64(b64.data(), b64.size(), digest.data(), digest.size(),
+                      sodium_base64_VARIANT_ORIGINAL);
+    out.append(" 'sha256-").append(b64.data()).append("'");
+  }
+  return true;
 }
 
 /// One WebSocket connection's state, in the per-session memory libwebsockets keeps for it.
@@ -95,6 +134,13 @@ class PageServer final : public OperatorPageServer {
               cfg_.tls_key_file + "; tools/keygen --tls makes them)";
       return false;
     }
+    if (!inline_script_hashes(www_ + "/index.html", script_src_)) {
+      error = "cannot read " + www_ + "/index.html";
+      return false;
+    }
+    csp_ = "default-src 'self'; script-src 'self'" + script_src_ +
+           "; connect-src 'self'; img-src 'self' blob: data:; style-src 'self'; object-src "
+           "'none'; base-uri 'none'; frame-ancestors 'none'";
     build_tables();
     lws_set_log_level(LLL_ERR, nullptr);
     lws_context_creation_info info{};
@@ -392,10 +438,7 @@ class PageServer final : public OperatorPageServer {
     mime_[1] = {&mime_[2], nullptr, ".json", "application/json"};
     mime_[2] = {nullptr, nullptr, ".svg", "image/svg+xml"};
     // The page loads only its own scripts and connects only to this server.
-    headers_[0] = {&headers_[1], nullptr, "content-security-policy:",
-                   "default-src 'self'; script-src 'self'; connect-src 'self'; img-src 'self' "
-                   "blob: data:; style-src 'self'; object-src 'none'; base-uri 'none'; "
-                   "frame-ancestors 'none'"};
+    headers_[0] = {&headers_[1], nullptr, "content-security-policy:", csp_.c_str()};
     headers_[1] = {&headers_[2], nullptr, "x-content-type-options:", "nosniff"};
     headers_[2] = {nullptr, nullptr, "referrer-policy:", "no-referrer"};
     const std::array<const std::string*, 3> origins = {&three_, &registry_, &www_};
@@ -417,6 +460,8 @@ class PageServer final : public OperatorPageServer {
   }
 
   PageServerConfig cfg_;
+  std::string script_src_;  // the page's own inline scripts, by hash
+  std::string csp_;
   const hal::SodiumHmac128& auth_;
   const hal::FrameMailbox* frames_;
   std::vector<std::uint8_t> image_;            // the picture being sent
