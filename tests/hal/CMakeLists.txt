@@ -1,6 +1,7 @@
 teleop_add_test(test_hal_linux SOURCES
   operator_link_test.cpp
   page_port_test.cpp
+  camera_frame_test.cpp
   sodium_hmac_test.cpp
   key_file_test.cpp)
 if(CMAKE_CROSSCOMPILING)
@@ -18,3 +19,6 @@ target_link_libraries(key_file_check PRIVATE teleop_hal)
 add_test(NAME Keygen.KeyIsLoadableOwnerOnlyAndNeverOverwritten
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/keygen_test.py
                  ${PROJECT_SOURCE_DIR}/tools/keygen $<TARGET_FILE:key_file_check>)
+add_test(NAME Keygen.TlsCertificateAndQrCode
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/keygen_tls_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/keygen)

@@ -43,6 +43,17 @@ TEST(Cli, EveryFlagParses_WhenValid) {
   EXPECT_EQ(p.options.profile, "g1");
 }
 
+TEST(Cli, Camera_IsARateInRange_OnlyForServe) {
+  const CliParse p = parse_cli({"--serve", "ros2", "--camera", "2.5"});
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_DOUBLE_EQ(p.options.camera_hz, 2.5);
+  EXPECT_DOUBLE_EQ(parse_cli({}).options.camera_hz, 0.0);
+  expect_bad({"--serve", "ros2", "--camera", "31"}, "--camera");
+  expect_bad({"--serve", "ros2", "--camera", "-1"}, "--camera");
+  expect_bad({"--serve", "ros2", "--camera", "nan"}, "--camera");
+  expect_bad({"--camera", "2"}, "only with --serve ros2");
+}
+
 TEST(Cli, Exit2_WhenUnknownFlag) {
   expect_bad({"--frobnicate"}, "unknown argument");
 }

@@ -68,6 +68,38 @@ TEST(OnboardCli, BadArguments_AreOneLineErrors) {
   }
 }
 
+TEST(OnboardCli, OperatorPage_ItsOptions_AndWhatTheyNeed) {
+  const OnboardParse p =
+      parse_onboard_cli({"--key", "k", "--operator-page", "--tls-cert", "c.pem", "--tls-key",
+                         "k.pem", "--page-listen", "127.0.0.1:0", "--page-dir", "pages"});
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_TRUE(p.options.operator_page);
+  EXPECT_EQ(p.options.tls_cert_file, "c.pem");
+  EXPECT_EQ(p.options.tls_key_file, "k.pem");
+  EXPECT_EQ(p.options.page_address, "127.0.0.1");
+  EXPECT_EQ(p.options.page_port, 0);
+  EXPECT_EQ(p.options.page_dir, "pages");
+  const OnboardParse d = parse_onboard_cli({"--key", "k"});
+  EXPECT_FALSE(d.options.operator_page);
+  EXPECT_EQ(d.options.page_port, 47843);
+  const std::array<std::pair<std::vector<std::string>, const char*>, 5> bad{{
+      {{"--key", "k", "--operator-page"}, "needs --tls-cert"},
+      {{"--key", "k", "--operator-page", "--tls-cert", "c"}, "needs --tls-cert"},
+      {{"--key", "k", "--tls-cert", "c", "--tls-key", "k"}, "need --operator-page"},
+      {{"--key", "k", "--page-listen", "127.0.0.1:1"}, "need --operator-page"},
+      {{"--key", "k", "--operator-page", "--tls-cert", "c", "--tls-key", "k", "--clock", "sim"},
+       "wall clock"},
+  }};
+  for (const auto& [args, why] : bad) {
+    const OnboardParse b = parse_onboard_cli(args);
+    EXPECT_FALSE(b.ok());
+    EXPECT_NE(b.error.find(why), std::string::npos) << b.error;
+  }
+  EXPECT_FALSE(parse_onboard_cli({"--key", "k", "--operator-page", "--tls-cert", "c", "--tls-key",
+                                  "k", "--page-listen", "robot:443"})
+                   .ok());
+}
+
 TEST(SendCli, BadArguments_AreOneLineErrors) {
   const std::array<std::vector<std::string>, 8> bad{{
       {"x.csv"},                                       // no key
