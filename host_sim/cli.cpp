@@ -293,7 +293,8 @@ std::string usage() {
          "its own middleware (ros2: TIAGo's ROS 2 topics; unitree: G1's Unitree SDK2 topics)\n"
          "with no core inside, for teleop_onboard --robot to drive; --clock sim steps once per\n"
          "answer of the core; --camera HZ (ros2) publishes the top-down view as the head\n"
-         "camera's compressed image, HZ per simulated second. See docs/host_sim.md, docs/control-loop.md and\n"
+         "camera's compressed image, HZ per simulated second. See docs/host_sim.md, "
+         "docs/control-loop.md and\n"
          "docs/robot-integration.md.\n";
 }
 
@@ -322,9 +323,8 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       continue;
     }
     static const std::vector<std::string> kValued{
-        "--scene",  "--operator", "--seconds", "--seed", "--out",   "--profile",     "--param",
-        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout",
-        "--camera"};
+        "--scene",  "--operator", "--seconds", "--seed", "--out",   "--profile",      "--param",
+        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout", "--camera"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }

@@ -28,7 +28,7 @@ struct ServeOptions {
   std::uint32_t seed = 1;
   bool lockstep = false;         ///< --clock sim
   double idle_timeout_s = 10.0;  ///< sim clock: end when no core answer for this long [s]
-  double camera_hz = 0.0;  ///< the top-down view as the camera, per simulated second (0: off)
+  double camera_hz = 0.0;        ///< the top-down view as the camera, per simulated second (0: off)
 };
 
 /// Runs the served robot until the time cap, a signal (SIGINT/SIGTERM) or, on the sim clock,

@@ -75,7 +75,8 @@ std::string apply_one(const Setting& s, std::array<JointSlot, kRos2StateJoints>&
       }
     }
     if (topic == nullptr) {
-      return bad(s, "unknown ROS 2 topic (joint_states, odom, scan, cmd_vel, camera or a controller)");
+      return bad(s,
+                 "unknown ROS 2 topic (joint_states, odom, scan, cmd_vel, camera or a controller)");
     }
     if (s.value.front() != '/' || s.value.size() < 2 || !plain_name(s.value)) {
       return bad(s, std::string("'").append(s.value).append("' is not an absolute ROS name"));

@@ -209,8 +209,9 @@ class OperatorLink {
   std::uint64_t robot_nonce() const noexcept { return guard_ ? guard_->nonce() : 0; }
 
   /// Sends, without blocking: first a pending answer to an unbound packet (at most once per
-  /// unbound_reply_period_ns; a blank status, for the nonce in its header), then `s` to the sender of the newest accepted packet if
-  /// status_period_ns has passed since the last one. Returns the regular send's outcome.
+  /// unbound_reply_period_ns; a blank status, for the nonce in its header), then `s` to the sender
+  /// of the newest accepted packet if status_period_ns has passed since the last one. Returns the
+  /// regular send's outcome.
   LinkStatus send_status(const io::Status<S>& s, std::uint64_t now_ns) noexcept {
     if (fd_ < 0 || !guard_) {
       return LinkStatus::kNotOpen;
@@ -313,9 +314,9 @@ class OperatorLink {
     ++status_counter_;  // consumed even if the send fails: a counter is never reused
     if (to.page_connection != 0) {
       // The server sends it, to that connection only if it is still the page's operator.
-      const bool queued = page_ != nullptr && page_->outbound.push(std::span<const std::uint8_t>(
-                                                  tx_.data(), e.size),
-                                              to.page_connection);
+      const bool queued = page_ != nullptr &&
+                          page_->outbound.push(std::span<const std::uint8_t>(tx_.data(), e.size),
+                                               to.page_connection);
       if (page_ != nullptr) {
         page_->wake();
       }

@@ -475,8 +475,8 @@ TEST(Ros2Serve, CameraPictures_ReachTheBussSink_AndNonImagesAreRefused) {
   ASSERT_NE(bus, nullptr);
   const auto sink = std::make_unique<hal::FrameMailbox>();
   bus->set_frame_sink(sink.get());
-  std::string png = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                     0,      0,   0,   32,  0,    0,    0,      24};
+  std::string png = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n', 0, 0, 0, 13,
+                     'I',    'H', 'D', 'R', 0,    0,    0,      32,   0, 0, 0, 24};
   png.append(200, 'x');
   std::uint64_t stamp = 0;
   ASSERT_TRUE(dds::test::wait_until([&] {

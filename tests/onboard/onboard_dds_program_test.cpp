@@ -105,10 +105,23 @@ ChainResult run_chain(const Chain& c, const fs::path& dir) {
             0)
       << hs_err.str();
   const std::string domain = std::to_string(c.domain);
-  std::vector<std::string> served_args = {
-      TELEOP_HOST_SIM_EXE, "--serve",        c.robot, "--scene", c.scene, "--domain",
-      domain,              "--dds",          "loopback", "--clock", "sim", "--seconds",
-      seconds,             "--idle-timeout", "20",    "--out",   (dir / "served").string()};
+  std::vector<std::string> served_args = {TELEOP_HOST_SIM_EXE,
+                                          "--serve",
+                                          c.robot,
+                                          "--scene",
+                                          c.scene,
+                                          "--domain",
+                                          domain,
+                                          "--dds",
+                                          "loopback",
+                                          "--clock",
+                                          "sim",
+                                          "--seconds",
+                                          seconds,
+                                          "--idle-timeout",
+                                          "20",
+                                          "--out",
+                                          (dir / "served").string()};
   if (c.robot == "ros2") {
     // The top-down view as the head camera, two pictures a simulated second.
     served_args.insert(served_args.end(), {"--camera", "2"});

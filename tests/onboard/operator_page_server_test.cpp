@@ -4,6 +4,8 @@
 // oversize message. The test thread plays both the browser (PageClients) and the control
 // tick (the link's poll and status); the server runs on its own thread as in the program.
 
+#include "hal/linux/onboard/operator_page_server.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,7 +22,6 @@
 #include "firmware/protocol/byte_codec.hpp"
 #include "firmware/protocol/operator_sender.hpp"
 #include "hal/linux/camera_frame.hpp"
-#include "hal/linux/onboard/operator_page_server.hpp"
 #include "hal/linux/operator_link.hpp"
 #include "hal/linux/sodium_hmac.hpp"
 #include "tests/onboard/page_client_rig.hpp"
@@ -93,7 +94,7 @@ class PageFiles {
 /// The server, the robot's link behind it, and the operator's sender for one test.
 class PageServerTest : public ::testing::Test {
  protected:
-  void start(PageServerConfig cfg) {
+  void start(const PageServerConfig& cfg) {
     ASSERT_TRUE(files_.ok());
     ASSERT_TRUE(clients_.ok());
     std::string error;
@@ -136,7 +137,8 @@ class PageServerTest : public ::testing::Test {
     std::size_t seen = 0;
     const bool ok = clients_.pump(
         [&] { return s.robot_nonce() == kRobotNonce && link_.guard_counters().accepted > 0; },
-        kPumpMs, [&] {
+        kPumpMs,
+        [&] {
           for (; seen < c.binary.size(); ++seen) {
             io::Status<double> st;
             (void)s.accept_status(c.binary[seen], hal::monotonic_ns(), st);
@@ -189,8 +191,8 @@ TEST_F(PageServerTest, Packets_OverTheWebSocket_AreJudgedByTheGuard_AndAnswered)
   EXPECT_EQ(link_.counters().page_messages, link_.counters().datagrams);
   // And the statuses keep coming to the bound page, verified by its sender.
   const std::size_t before = c.binary.size();
-  ASSERT_TRUE(clients_.pump([&] { return c.binary.size() >= before + 3; }, kPumpMs,
-                            [&] { tick(); }));
+  ASSERT_TRUE(
+      clients_.pump([&] { return c.binary.size() >= before + 3; }, kPumpMs, [&] { tick(); }));
   io::Status<double> st;
   const protocol::StatusVerdict v = s.accept_status(c.binary.back(), hal::monotonic_ns(), st);
   EXPECT_TRUE(v == protocol::StatusVerdict::kAccepted) << protocol::to_string(v);
@@ -204,12 +206,14 @@ TEST_F(PageServerTest, SecondPage_WhileTheFirstIsLive_IsRefusedWithAReason) {
   ASSERT_TRUE(drive_until_bound(first, s));
   PageClient& second = clients_.connect(server_->listen_port());
   Sender s2(operator_auth_, 0x5ec0);
-  ASSERT_TRUE(clients_.pump([&] { return second.closed; }, kPumpMs, [&] {
-    if (first.to_send.empty()) {
-      clients_.send(first, packet(s));  // the first operator keeps driving
-    }
-    tick();
-  }));
+  ASSERT_TRUE(clients_.pump([&] { return second.closed; }, kPumpMs,
+                            [&] {
+                              if (first.to_send.empty()) {
+                                clients_.send(first,
+                                              packet(s));  // the first operator keeps driving
+                              }
+                              tick();
+                            }));
   EXPECT_EQ(second.close_code, 4001);
   EXPECT_EQ(second.close_reason, "another operator is connected");
   EXPECT_FALSE(first.closed);
@@ -221,19 +225,20 @@ TEST_F(PageServerTest, Stranger_WithoutTheKey_HoldsTheSlotOnlyForTheGrace_AndIsT
   PageClient& stranger = clients_.connect(server_->listen_port());
   Sender forger(stranger_auth_, 0xbad);
   // Its forgeries are refused by the tag, and the page is told so (at a bounded rate).
-  ASSERT_TRUE(clients_.pump([&] { return !stranger.texts.empty(); }, kPumpMs, [&] {
-    if (stranger.open && stranger.to_send.empty()) {
-      clients_.send(stranger, packet(forger));
-    }
-    tick();
-  }));
+  ASSERT_TRUE(clients_.pump([&] { return !stranger.texts.empty(); }, kPumpMs,
+                            [&] {
+                              if (stranger.open && stranger.to_send.empty()) {
+                                clients_.send(stranger, packet(forger));
+                              }
+                              tick();
+                            }));
   EXPECT_NE(stranger.texts.front().find(R"("verdict":"bad_tag")"), std::string::npos)
       << stranger.texts.front();
   EXPECT_EQ(link_.guard_counters().accepted, 0U);
   // Once the grace has passed, the real operator's page takes the slot.
   const std::uint64_t grace_end = hal::monotonic_ns() + 300'000'000ULL;
-  ASSERT_TRUE(clients_.pump([&] { return hal::monotonic_ns() > grace_end; }, kPumpMs,
-                            [&] { tick(); }));
+  ASSERT_TRUE(
+      clients_.pump([&] { return hal::monotonic_ns() > grace_end; }, kPumpMs, [&] { tick(); }));
   PageClient& real = clients_.connect(server_->listen_port());
   Sender s(operator_auth_, 0x0e1);
   ASSERT_TRUE(drive_until_bound(real, s));
@@ -249,7 +254,8 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
   std::vector<Bytes> recorded;
   ASSERT_TRUE(clients_.pump(
       [&] { return s.robot_nonce() == kRobotNonce && link_.guard_counters().accepted >= 3; },
-      kPumpMs, [&] {
+      kPumpMs,
+      [&] {
         for (const Bytes& b : real.binary) {
           io::Status<double> st;
           (void)s.accept_status(b, hal::monotonic_ns(), st);
@@ -276,12 +282,13 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
   PageClient& replayer = clients_.connect(server_->listen_port());
   std::size_t next = 0;
   const std::uint64_t grace_end = hal::monotonic_ns() + 400'000'000ULL;
-  ASSERT_TRUE(clients_.pump([&] { return hal::monotonic_ns() > grace_end; }, kPumpMs, [&] {
-    if (replayer.open && replayer.to_send.empty()) {
-      clients_.send(replayer, recorded[next++ % recorded.size()]);
-    }
-    tick();
-  }));
+  ASSERT_TRUE(clients_.pump([&] { return hal::monotonic_ns() > grace_end; }, kPumpMs,
+                            [&] {
+                              if (replayer.open && replayer.to_send.empty()) {
+                                clients_.send(replayer, recorded[next++ % recorded.size()]);
+                              }
+                              tick();
+                            }));
   EXPECT_EQ(link_.guard_counters().accepted, accepted);
   EXPECT_GT(link_.guard_counters().replayed, 0U);
   ASSERT_FALSE(replayer.binary.empty());
@@ -303,8 +310,8 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
 
 /// The start of a 16 x 8 PNG: what the frame's sniffing reads.
 Bytes png_start() {
-  Bytes b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-             0,    0,   0,   16,  0,    0,    0,    8};
+  Bytes b = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13,
+             'I',  'H', 'D', 'R', 0,    0,    0,    16,   0, 0, 0, 8};
   for (int i = 0; i < 100; ++i) {
     b.push_back(static_cast<std::uint8_t>(i));
   }
@@ -321,13 +328,14 @@ TEST_F(PageServerTest, CameraPictures_GoTaggedAndBound_ToTheAcceptedOperatorOnly
   PageClient& stranger = clients_.connect(server_->listen_port());
   Sender forger(stranger_auth_, 0xbad);
   std::uint64_t stamp = 1;
-  ASSERT_TRUE(clients_.pump([&] { return link_.guard_counters().bad_tag >= 20; }, kPumpMs, [&] {
-    if (stranger.open && stranger.to_send.empty()) {
-      clients_.send(stranger, packet(forger));
-    }
-    ASSERT_TRUE(frames_.offer(picture, stamp++));
-    tick();
-  }));
+  ASSERT_TRUE(clients_.pump([&] { return link_.guard_counters().bad_tag >= 20; }, kPumpMs,
+                            [&] {
+                              if (stranger.open && stranger.to_send.empty()) {
+                                clients_.send(stranger, packet(forger));
+                              }
+                              ASSERT_TRUE(frames_.offer(picture, stamp++));
+                              tick();
+                            }));
   for (const Bytes& m : stranger.binary) {
     EXPECT_FALSE(is_frame(m));
   }
@@ -345,13 +353,14 @@ TEST_F(PageServerTest, CameraPictures_GoTaggedAndBound_ToTheAcceptedOperatorOnly
     }
     return nullptr;
   };
-  ASSERT_TRUE(clients_.pump([&] { return frame() != nullptr; }, kPumpMs, [&] {
-    if (c.to_send.empty()) {
-      clients_.send(c, packet(s));
-    }
-    (void)frames_.offer(picture, stamp++);
-    tick();
-  }));
+  ASSERT_TRUE(clients_.pump([&] { return frame() != nullptr; }, kPumpMs,
+                            [&] {
+                              if (c.to_send.empty()) {
+                                clients_.send(c, packet(s));
+                              }
+                              (void)frames_.offer(picture, stamp++);
+                              tick();
+                            }));
   const Bytes& f = *frame();
   ASSERT_EQ(f.size(), hal::kFrameHeaderBytes + picture.size() + hal::kFrameTagBytes);
   EXPECT_EQ(f[4], 2);                                                  // version
@@ -393,8 +402,8 @@ TEST_F(PageServerTest, OversizeMessage_IsCountedAsOnUdp_AndGarbageByTheGuard) {
   PageClient& c = clients_.connect(server_->listen_port());
   clients_.send(c, Bytes(4000, 0x55));  // larger than one MTU
   clients_.send(c, Bytes(12, 0x01));    // too short for a header
-  ASSERT_TRUE(clients_.pump([&] { return link_.counters().page_messages >= 2; }, kPumpMs,
-                            [&] { tick(); }));
+  ASSERT_TRUE(
+      clients_.pump([&] { return link_.counters().page_messages >= 2; }, kPumpMs, [&] { tick(); }));
   EXPECT_EQ(link_.counters().oversize, 1U);
   EXPECT_EQ(link_.guard_counters().too_short, 1U);
   EXPECT_EQ(link_.guard_counters().accepted, 0U);

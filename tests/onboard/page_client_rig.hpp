@@ -23,20 +23,20 @@ using Bytes = std::vector<std::uint8_t>;
 /// One client connection and what it saw.
 struct PageClient {
   lws* wsi = nullptr;
-  bool http = false;     ///< a GET rather than a WebSocket
-  bool open = false;     ///< the WebSocket handshake completed
-  bool closed = false;   ///< closed, refused or failed
-  bool failed = false;   ///< the connection or the upgrade failed
-  int http_status = 0;   ///< GET: the response status
-  std::string body;      ///< GET: the body
-  int close_code = 0;    ///< the server's close frame, if any
+  bool http = false;    ///< a GET rather than a WebSocket
+  bool open = false;    ///< the WebSocket handshake completed
+  bool closed = false;  ///< closed, refused or failed
+  bool failed = false;  ///< the connection or the upgrade failed
+  int http_status = 0;  ///< GET: the response status
+  std::string body;     ///< GET: the body
+  int close_code = 0;   ///< the server's close frame, if any
   std::string close_reason;
   std::vector<Bytes> binary;       ///< binary messages received, in order
   std::vector<std::string> texts;  ///< text messages received, in order
   std::vector<Bytes> to_send;      ///< queued messages (binary unless text_next)
   bool text_next = false;
   bool close_now = false;  ///< close at the next writable callback
-  Bytes rx;  ///< a message being assembled
+  Bytes rx;                ///< a message being assembled
 };
 
 class PageClients {
@@ -70,7 +70,9 @@ class PageClients {
   }
 
   /// GETs https://127.0.0.1:port`path`.
-  PageClient& get(std::uint16_t port, const std::string& path) { return start(port, path, "", true); }
+  PageClient& get(std::uint16_t port, const std::string& path) {
+    return start(port, path, "", true);
+  }
 
   /// Queues one message on `c` and asks to write it.
   void send(PageClient& c, const Bytes& message) {
@@ -98,7 +100,8 @@ class PageClients {
         return false;
       }
       // libwebsockets sleeps until its next timer: one 1 ms ahead bounds each round.
-      lws_sul_schedule(context_, 0, &wakeup_, [](lws_sorted_usec_list_t*) {}, LWS_US_PER_MS);
+      lws_sul_schedule(
+          context_, 0, &wakeup_, [](lws_sorted_usec_list_t*) {}, LWS_US_PER_MS);
       lws_service(context_, 0);
       if (between) {
         between();

@@ -20,9 +20,9 @@
 #endif
 #include "hal/linux/onboard/realtime.hpp"
 #include "hal/linux/onboard/sim_robot.hpp"
+#include "hal/linux/operator_link.hpp"
 #include "hal/linux/random.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/operator_link.hpp"
 #include "host_sim/cli.hpp"
 #include "host_sim/controller.hpp"
 

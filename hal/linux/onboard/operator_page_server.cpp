@@ -1,8 +1,8 @@
 #include "hal/linux/onboard/operator_page_server.hpp"
 
 #include <libwebsockets.h>
-#include <sodium.h>
 #include <openssl/ssl.h>
+#include <sodium.h>
 #include <sys/stat.h>
 
 #include <array>
@@ -69,8 +69,8 @@ bool inline_script_hashes(const std::string& index_html, std::string& out) {
     std::array<unsigned char, crypto_hash_sha256_BYTES> digest{};
     crypto_hash_sha256(digest.data(), reinterpret_cast<const unsigned char*>(body.data()),
                        body.size());
-    std::array<char, sodium_base64_ENCODED_LEN(crypto_hash_sha256_BYTES,
-                                               sodium_base64_VARIANT_ORIGINAL)>
+    std::array<char,
+               sodium_base64_ENCODED_LEN(crypto_hash_sha256_BYTES, sodium_base64_VARIANT_ORIGINAL)>
         b64{};
     sodium_bin2base64(b64.data(), b64.size(), digest.data(), digest.size(),
                       sodium_base64_VARIANT_ORIGINAL);
@@ -155,7 +155,7 @@ class PageServer final : public OperatorPageServer {
     info.ssl_private_key_filepath = cfg_.tls_key_file.c_str();
     info.ssl_options_set = static_cast<long>(SSL_OP_NO_TLSv1 | SSL_OP_NO_TLSv1_1);
     info.alpn = "http/1.1";  // the WebSocket as browsers open it everywhere: one transport
-    info.timeout_secs = 5;  // a half-open or slow client is dropped, not kept
+    info.timeout_secs = 5;   // a half-open or slow client is dropped, not kept
     info.fd_limit_per_thread = 64;
     info.count_threads = 1;
     info.user = this;
@@ -173,7 +173,8 @@ class PageServer final : public OperatorPageServer {
     }
     bound_port_ = static_cast<std::uint16_t>(port);
     port_.set_wake(&PageServer::wake, this);
-    lws_sul_schedule(context_, 0, &housekeeping_.sul, &PageServer::on_housekeeping, kHousekeepingUs);
+    lws_sul_schedule(context_, 0, &housekeeping_.sul, &PageServer::on_housekeeping,
+                     kHousekeepingUs);
     thread_ = std::thread([this] {
       while (!stop_.load()) {
         if (lws_service(context_, 0) < 0) {
@@ -219,8 +220,7 @@ class PageServer final : public OperatorPageServer {
                      kHousekeepingUs);
   }
 
-  static int on_link(lws* wsi, lws_callback_reasons reason, void* user, void* in,
-                     std::size_t len) {
+  static int on_link(lws* wsi, lws_callback_reasons reason, void* user, void* in, std::size_t len) {
     PageServer& self = of(wsi);
     auto* c = static_cast<Connection*>(user);
     switch (reason) {
@@ -254,13 +254,13 @@ class PageServer final : public OperatorPageServer {
     std::array<char, 256> uri{};
     std::array<char, 256> origin{};
     std::array<char, 256> host{};
-    const bool ok_uri = lws_hdr_copy(wsi, uri.data(), static_cast<int>(uri.size()),
-                                     WSI_TOKEN_GET_URI) > 0 &&
-                        std::strcmp(uri.data(), kLinkPath) == 0;
+    const bool ok_uri =
+        lws_hdr_copy(wsi, uri.data(), static_cast<int>(uri.size()), WSI_TOKEN_GET_URI) > 0 &&
+        std::strcmp(uri.data(), kLinkPath) == 0;
     bool ok_origin = true;
     if (lws_hdr_total_length(wsi, WSI_TOKEN_ORIGIN) > 0) {
-      const int no = lws_hdr_copy(wsi, origin.data(), static_cast<int>(origin.size()),
-                                  WSI_TOKEN_ORIGIN);
+      const int no =
+          lws_hdr_copy(wsi, origin.data(), static_cast<int>(origin.size()), WSI_TOKEN_ORIGIN);
       const int nh = lws_hdr_copy(wsi, host.data(), static_cast<int>(host.size()), WSI_TOKEN_HOST);
       std::string expected = "https://";
       expected.append(host.data());
@@ -321,8 +321,8 @@ class PageServer final : public OperatorPageServer {
       return;
     }
     // A message larger than a slot keeps its real size, so the link counts it oversize.
-    const std::span<const std::uint8_t> kept(c.rx.data(), std::min<std::size_t>(c.rx_size,
-                                                                                 c.rx.size()));
+    const std::span<const std::uint8_t> kept(c.rx.data(),
+                                             std::min<std::size_t>(c.rx_size, c.rx.size()));
     if (!port_.inbound.push(kept, c.id, c.rx_size)) {
       ring_full_.fetch_add(1);
     }
@@ -332,7 +332,8 @@ class PageServer final : public OperatorPageServer {
   bool notice_due(const Connection& c) const {
     protocol::Verdict last{};
     const std::uint32_t n = port_.rejected(c.id, last);
-    return n != c.noticed && (!c.has_noticed || now_ms() - c.last_notice_ms >= cfg_.notice_period_ms);
+    return n != c.noticed &&
+           (!c.has_noticed || now_ms() - c.last_notice_ms >= cfg_.notice_period_ms);
   }
 
   int on_writable(lws* wsi, Connection& c) {
@@ -374,10 +375,9 @@ class PageServer final : public OperatorPageServer {
     if (notice_due(c)) {
       protocol::Verdict last{};
       const std::uint32_t n = port_.rejected(c.id, last);
-      const int len = std::snprintf(reinterpret_cast<char*>(tx_.data() + LWS_PRE),
-                                    tx_.size() - LWS_PRE,
-                                    R"({"type":"link","rejected":%u,"verdict":"%s"})", n,
-                                    protocol::to_string(last));
+      const int len = std::snprintf(
+          reinterpret_cast<char*>(tx_.data() + LWS_PRE), tx_.size() - LWS_PRE,
+          R"({"type":"link","rejected":%u,"verdict":"%s"})", n, protocol::to_string(last));
       c.noticed = n;
       c.last_notice_ms = now_ms();
       c.has_noticed = true;
@@ -464,8 +464,8 @@ class PageServer final : public OperatorPageServer {
   std::string csp_;
   const hal::SodiumHmac128& auth_;
   const hal::FrameMailbox* frames_;
-  std::vector<std::uint8_t> image_;            // the picture being sent
-  std::vector<std::uint8_t> frame_tx_;         // its message, after LWS_PRE
+  std::vector<std::uint8_t> image_;     // the picture being sent
+  std::vector<std::uint8_t> frame_tx_;  // its message, after LWS_PRE
   std::uint64_t frame_seen_ = 0;
   std::uint64_t frame_counter_ = 0;
   std::uint32_t last_frame_ms_ = 0;

@@ -29,11 +29,11 @@ namespace teleop::onboard {
 
 /// Where and what the page server serves.
 struct PageServerConfig {
-  std::string listen_address = "0.0.0.0";  ///< dotted IPv4
+  std::string listen_address = "0.0.0.0";   ///< dotted IPv4
   std::uint16_t listen_port = 47843;        ///< 0: an ephemeral port (see port())
   std::string tls_cert_file;                ///< PEM certificate (tools/keygen --tls)
   std::string tls_key_file;                 ///< its PEM private key
-  std::string page_dir;  ///< tools/operator: www/ and the npm packages it loads
+  std::string page_dir;                     ///< tools/operator: www/ and the npm packages it loads
   std::uint32_t handshake_grace_ms = 2000;  ///< a new owner's time to be accepted [ms]
   std::uint32_t owner_idle_ms = 1000;       ///< the owner is live this long after an accept [ms]
   std::uint32_t notice_period_ms = 1000;    ///< least time between rejection notices [ms]

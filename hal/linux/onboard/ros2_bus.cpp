@@ -314,9 +314,9 @@ class Ros2Bus final : public RobotBus {
       }
       constexpr std::uint64_t kNsPerS = 1000000000U;
       const std::uint64_t stamp =
-          m.header.stamp.sec < 0 ? 0
-                                 : static_cast<std::uint64_t>(m.header.stamp.sec) * kNsPerS +
-                                       m.header.stamp.nanosec;
+          m.header.stamp.sec < 0
+              ? 0
+              : static_cast<std::uint64_t>(m.header.stamp.sec) * kNsPerS + m.header.stamp.nanosec;
       const std::span<const std::uint8_t> bytes(m.data._buffer, m.data._length);
       if (hal::sniff_image(bytes).format == hal::ImageFormat::kUnknown ||
           !sink->offer(bytes, stamp)) {

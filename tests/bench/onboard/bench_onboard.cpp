@@ -19,9 +19,9 @@
 #include "hal/linux/onboard/onboard_loop.hpp"
 #include "hal/linux/onboard/realtime.hpp"
 #include "hal/linux/onboard/sim_robot.hpp"
+#include "hal/linux/operator_link.hpp"
 #include "hal/linux/send/udp_peer.hpp"
 #include "hal/linux/sodium_hmac.hpp"
-#include "hal/linux/operator_link.hpp"
 #include "host_sim/controller.hpp"
 
 namespace {

@@ -46,7 +46,8 @@ void BM_PageRoundTrip(benchmark::State& state) {
       std::filesystem::temp_directory_path() / ("bench_page_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "page/www");
   std::filesystem::create_directories(dir / "page/node_modules/three/build");
-  std::filesystem::create_directories(dir / "page/node_modules/@webxr-input-profiles/registry/dist");
+  std::filesystem::create_directories(dir /
+                                      "page/node_modules/@webxr-input-profiles/registry/dist");
   std::FILE* f = std::fopen((dir / "page/www/index.html").c_str(), "w");
   std::fputs("<!doctype html>\n", f);
   std::fclose(f);
@@ -118,7 +119,8 @@ void BM_PageRoundTrip(benchmark::State& state) {
         take_statuses();
         return newest_tick > 0;
       },
-      5000, [&] {
+      5000,
+      [&] {
         if (c.to_send.empty()) {
           (void)sender.encode(in, hal::monotonic_ns(), packet);
           clients.send(c, packet);

@@ -19,8 +19,8 @@
 
 #include "firmware/protocol/operator_input_packet.hpp"
 #include "firmware/protocol/operator_link_guard.hpp"
-#include "hal/linux/sodium_hmac.hpp"
 #include "hal/linux/operator_link.hpp"
+#include "hal/linux/sodium_hmac.hpp"
 
 namespace teleop {
 namespace {
