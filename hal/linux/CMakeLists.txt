@@ -18,9 +18,10 @@ target_link_libraries(teleop_onboard_lib PUBLIC teleop_host_sim_world teleop_hal
 if(NOT CMAKE_CROSSCOMPILING)
   find_path(LWS_INCLUDE_DIR libwebsockets.h REQUIRED)
   find_library(LWS_LIBRARY websockets REQUIRED)
+  find_package(OpenSSL REQUIRED)  # libwebsockets' TLS; the page server checks the certificate
   target_sources(teleop_onboard_lib PRIVATE onboard/operator_page_server.cpp)
   target_include_directories(teleop_onboard_lib SYSTEM PRIVATE ${LWS_INCLUDE_DIR})
-  target_link_libraries(teleop_onboard_lib PRIVATE ${LWS_LIBRARY})
+  target_link_libraries(teleop_onboard_lib PRIVATE ${LWS_LIBRARY} OpenSSL::SSL)
   target_compile_definitions(teleop_onboard_lib PUBLIC TELEOP_ONBOARD_PAGE=1
     TELEOP_OPERATOR_PAGE_DIR="${PROJECT_SOURCE_DIR}/tools/operator")
 endif()

@@ -426,7 +426,13 @@ TEST(PageServerStart, MissingFiles_AreOneLineErrors) {
   PageServerConfig bad_cert = files.config();
   bad_cert.tls_cert_file = bad_cert.tls_key_file;  // a key is not a certificate
   EXPECT_EQ(start_operator_page_server(bad_cert, auth, *frames, error), nullptr);
-  EXPECT_EQ(error.rfind("cannot serve", 0), 0U) << error;
+  EXPECT_NE(error.find("not a PEM certificate and its private key"), std::string::npos) << error;
+  PageServerConfig other_key = files.config();
+  PageFiles second;  // a certificate whose key is another one
+  ASSERT_TRUE(second.ok());
+  other_key.tls_key_file = second.config().tls_key_file;
+  EXPECT_EQ(start_operator_page_server(other_key, auth, *frames, error), nullptr);
+  EXPECT_NE(error.find("not a PEM certificate and its private key"), std::string::npos) << error;
 }
 
 TEST(PageServerStart, PortInUse_IsRefused) {

@@ -41,21 +41,16 @@ struct PageClient {
 
 class PageClients {
  public:
-  PageClients() {
-    lws_set_log_level(LLL_ERR, nullptr);
-    protocols_[0] = {"teleop-link-v2", &PageClients::callback, 0, 4096, 0, nullptr, 0};
-    protocols_[1] = {nullptr, nullptr, 0, 0, 0, nullptr, 0};
-    lws_context_creation_info info{};
-    info.port = CONTEXT_PORT_NO_LISTEN;
-    info.protocols = protocols_;
-    info.options = LWS_SERVER_OPTION_DO_SSL_GLOBAL_INIT;
-    info.alpn = "http/1.1";
-    info.user = this;
-    context_ = lws_create_context(&info);
-  }
+  PageClients() : context_(shared_context()) {}
+  /// Every open connection of these clients closes now. The records stay for the process:
+  /// the shared context may still call back about a connection that is closing.
   ~PageClients() {
-    if (context_ != nullptr) {
-      lws_context_destroy(context_);
+    lws_sul_cancel(&wakeup_);
+    for (auto& c : clients_) {
+      if (c->wsi != nullptr) {
+        lws_set_timeout(c->wsi, PENDING_TIMEOUT_USER_OK, LWS_TO_KILL_SYNC);
+      }
+      retired().push_back(std::move(c));
     }
   }
   PageClients(const PageClients&) = delete;
@@ -111,6 +106,31 @@ class PageClients {
   }
 
  private:
+  static std::vector<std::unique_ptr<PageClient>>& retired() {
+    static std::vector<std::unique_ptr<PageClient>> r;
+    return r;
+  }
+
+  /// One client context for the whole process, as a browser is one process, and never
+  /// destroyed: libwebsockets 4.1's client context does not free its TLS state when it is,
+  /// which the leak check would report against the server's tests.
+  static lws_context* shared_context() {
+    static lws_protocols protocols[2] = {
+        {"teleop-link-v2", &PageClients::callback, 0, 4096, 0, nullptr, 0},
+        {nullptr, nullptr, 0, 0, 0, nullptr, 0}};
+    static lws_context* const context = [] {
+      lws_set_log_level(LLL_ERR, nullptr);
+      lws_context_creation_info info{};
+      info.port = CONTEXT_PORT_NO_LISTEN;
+      info.protocols = protocols;
+      // Only the test's self-signed server is met: the system's CA store is not loaded.
+      info.options = LWS_SERVER_OPTION_DO_SSL_GLOBAL_INIT | LWS_SERVER_OPTION_DISABLE_OS_CA_CERTS;
+      info.alpn = "http/1.1";
+      return lws_create_context(&info);
+    }();
+    return context;
+  }
+
   PageClient& start(std::uint16_t port, const std::string& path, const std::string& origin,
                     bool http) {
     clients_.push_back(std::make_unique<PageClient>());
@@ -226,7 +246,6 @@ class PageClients {
 
   lws_context* context_ = nullptr;
   lws_sorted_usec_list_t wakeup_{};
-  lws_protocols protocols_[2]{};
   std::vector<std::unique_ptr<PageClient>> clients_;
   std::vector<std::unique_ptr<std::string>> paths_;
   std::vector<std::unique_ptr<std::string>> hosts_;

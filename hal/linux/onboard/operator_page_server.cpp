@@ -1,9 +1,13 @@
 #include "hal/linux/onboard/operator_page_server.hpp"
 
+#include <arpa/inet.h>
 #include <libwebsockets.h>
+#include <netinet/in.h>
 #include <openssl/ssl.h>
 #include <sodium.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <array>
 #include <atomic>
@@ -39,6 +43,42 @@ bool is_file(const std::string& path) {
 bool is_dir(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/// True when `cert` and `key` are a PEM certificate and its private key, as OpenSSL (the TLS
+/// libwebsockets uses) reads them. Checked before libwebsockets sees them, whose failed
+/// context creation does not free what it had made.
+bool usable_certificate(const std::string& cert, const std::string& key) {
+  SSL_CTX* ctx = SSL_CTX_new(TLS_server_method());
+  const bool ok = ctx != nullptr && SSL_CTX_use_certificate_chain_file(ctx, cert.c_str()) == 1 &&
+                  SSL_CTX_use_PrivateKey_file(ctx, key.c_str(), SSL_FILETYPE_PEM) == 1 &&
+                  SSL_CTX_check_private_key(ctx) == 1;
+  SSL_CTX_free(ctx);
+  return ok;
+}
+
+/// True when a TCP socket can listen on `address`:`port` now (port 0 always can), for the
+/// same reason: a clear refusal before libwebsockets tries.
+bool port_free(const std::string& address, std::uint16_t port) {
+  if (port == 0) {
+    return true;
+  }
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(port);
+  if (::inet_pton(AF_INET, address.c_str(), &a.sin_addr) != 1) {
+    return false;
+  }
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) {
+    return false;
+  }
+  const int one = 1;
+  (void)::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+  const bool ok =
+      ::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof(a)) == 0 && ::listen(fd, 1) == 0;
+  ::close(fd);
+  return ok;
 }
 
 /// " 'sha256-...'" for each inline script of the page (its import map): the page's own
@@ -134,6 +174,16 @@ class PageServer final : public OperatorPageServer {
               cfg_.tls_key_file + "; tools/keygen --tls makes them)";
       return false;
     }
+    if (!usable_certificate(cfg_.tls_cert_file, cfg_.tls_key_file)) {
+      error = "the page's certificate and key are not a PEM certificate and its private key (" +
+              cfg_.tls_cert_file + ", " + cfg_.tls_key_file + ")";
+      return false;
+    }
+    if (!port_free(cfg_.listen_address, cfg_.listen_port)) {
+      error = "cannot serve the operator page on " + cfg_.listen_address + ":" +
+              std::to_string(cfg_.listen_port) + " (port in use, or not a local address)";
+      return false;
+    }
     if (!inline_script_hashes(www_ + "/index.html", script_src_)) {
       error = "cannot read " + www_ + "/index.html";
       return false;
@@ -153,7 +203,8 @@ class PageServer final : public OperatorPageServer {
                    LWS_SERVER_OPTION_DISABLE_IPV6;
     info.ssl_cert_filepath = cfg_.tls_cert_file.c_str();
     info.ssl_private_key_filepath = cfg_.tls_key_file.c_str();
-    info.ssl_options_set = static_cast<long>(SSL_OP_NO_TLSv1 | SSL_OP_NO_TLSv1_1);
+    info.ssl_options_set =
+        static_cast<long>(SSL_OP_NO_TLSv1 | SSL_OP_NO_TLSv1_1 | SSL_OP_NO_TICKET);
     info.alpn = "http/1.1";  // the WebSocket as browsers open it everywhere: one transport
     info.timeout_secs = 5;   // a half-open or slow client is dropped, not kept
     info.fd_limit_per_thread = 64;
