@@ -1,8 +1,10 @@
 #pragma once
 // Unitree G1 29-DoF rev_1_0 upper body: both 7-DoF arms on torso_link with the waist locked,
 // no neck (the head camera is fixed), no lift torso, the walking base commanded as a planar
-// velocity. Numbers from unitreerobotics/unitree_ros robots/g1_description/
-// g1_29dof_rev_1_0.urdf; see docs/robots.md for each source and every choice made here.
+// velocity. Numbers from unitreerobotics/unitree_ros @d6f13aa robots/g1_description/
+// g1_29dof_rev_1_0.urdf, each side as the file writes it (tests/kinematics/
+// published_fk_test.cpp checks both arms); see docs/robots.md for each source and every
+// choice made here.
 
 #include "firmware/robots/robot_spec.hpp"
 
@@ -21,7 +23,9 @@ inline constexpr double kVelWrist = 22.0;
 /// middle of the rubber hand (our choice).
 inline constexpr double kPalmToGrasp = 0.05;
 
-/// side = +1 left, -1 right: the left arm mirrors y, the roll angles and the roll limits.
+/// side = +1 left, -1 right. The right arm is the file's left arm with every y, the origins'
+/// roll and yaw angles and the shoulder roll limits negated (so the limits swap), except the
+/// shoulder's y: 0.10022 left, -0.10021 right, as the file has it.
 constexpr ArmSpec make_arm(double side) {
   const double s = side;
   return ArmSpec{

@@ -1,9 +1,9 @@
 #pragma once
 // TIAGo OMNI++ / TIAGo++ (dual arm, lift torso, omni base), configured as wrist-2010 with the
-// Schunk FT sensor and the PAL gripper on both arms (the tiago_dual description's defaults
-// for wrist and FT sensor). Numbers from pal-robotics tiago_robot @9c460fb, tiago_dual_robot
-// @263d3af and pal_gripper; docs/robots.md gives the source of every number and the two
-// places where the left arm's data had to be inferred from mirror symmetry.
+// Schunk FT sensor and the PAL gripper on both arms (the tiago_dual description's defaults).
+// Numbers from pal-robotics tiago_dual_robot @3582d52 (humble-devel), tiago_robot @9c460fb
+// and pal_gripper @879fcbc; docs/robots.md gives the source of every number, and
+// tests/kinematics/published_fk_test.cpp checks both arms against the descriptions.
 
 #include "firmware/robots/robot_spec.hpp"
 
@@ -19,7 +19,8 @@ inline constexpr double deg(double d) {
 
 /// Grasping point along arm_7's z axis [m]: arm_tool_link 0.046 (wrist-2010), Schunk FT
 /// sensor 0.0157/2 + (0.0157/2 + 0.00975/2) = 0.020575, gripper_link 0.01 on
-/// wrist_ft_tool_link's x, and gripper_grasping_frame 0.13 further along the same line.
+/// wrist_ft_tool_link's x, and gripper_grasping_frame 0.13 further along the same line
+/// (pal_gripper @879fcbc; docs/robots.md, "Grasping point", for the gripper version).
 inline constexpr double kGraspOffsetM = 0.046 + 0.020575 + 0.01 + 0.13;
 
 /// The TIAGo++ arm (arm.urdf.xacro with tiago_dual = 1; reflect = 1 right, -1 left).
@@ -38,9 +39,10 @@ constexpr ArmSpec make_arm(math::OriginSpec mount, double reflect) {
            deg(90.0),
            0.07,
            1.95},
-          // z = -0.0015 * reflect: see docs/robots.md (mirror symmetry of the two arms).
+          // z = -0.0015 on both arms: the description does not reflect it, so the left
+          // arm is the mirror image of the right but for 3 mm along axis 2.
           {"arm_3",
-           {{0.0895, 0, -0.0015 * r}, {-kHalfPi, kHalfPi - r * kHalfPi, r * kHalfPi}},
+           {{0.0895, 0, -0.0015}, {-kHalfPi, kHalfPi - r * kHalfPi, r * kHalfPi}},
            {0, 0, 1},
            deg(-45.0),
            deg(225.0),
@@ -75,10 +77,11 @@ constexpr ArmSpec make_arm(math::OriginSpec mount, double reflect) {
            0.02,
            1.76},
       }},
-      // gripper_grasping_frame in arm_7_link: arm_tool (0.046 r, rpy 90,-90,180) * FT sensor
-      // * gripper_link (0.01, rpy 90,90,-90) * grasping frame (0,0,-0.13, rpy -90,90,0)
-      // composes to a pure offset along arm_7's z and Ry(-90 deg) on the right arm; the left
-      // arm's is its mirror image (offset -z, Ry(+90 deg)). Checked in tiago_ik_test.cpp.
+      // gripper_grasping_frame in arm_7_link: arm_tool (0.046 r, rpy 90,-90 r,180) * FT
+      // sensor * gripper_link (0.01, rpy 90,90,-90) * grasping frame (0,0,-0.13, rpy -90,90,0)
+      // composes to a pure offset along arm_7's z and Ry(-90 deg r): right (0.206575 z,
+      // Ry(-90 deg)), left (-0.206575 z, Ry(+90 deg)). The description writes the grasping
+      // frame's rpy as +-1.5708; we take the pi/2 it stands for (5.2 microrad; docs/robots.md).
       {{0, 0, kGraspOffsetM * r}, {0, -kHalfPi * r, 0}},
   };
 }
@@ -93,7 +96,8 @@ inline constexpr RobotSpec kTiagoSpec{
     // Home (the teleoperation start pose): elbow bent, grasping point 0.5 m ahead of and
     // 0.1 m below torso_lift_link, gripper pointing forward and 34 deg down; every joint
     // >= 0.25 rad inside its soft limits and q6 = -1 rad, well off the wrist singularity
-    // (docs/robots.md). Equal joint values on both arms give mirror-image poses.
+    // (docs/robots.md). Equal joint values on both arms give mirror-image poses but for
+    // arm_3's 3 mm (the left arm's grasping point is 3 mm along axis 2 from the mirror).
     {{{0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}, {0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}}},
     {{{0.182, 0, 0}, {0, 0, 0}},
      {{0.005, 0, 0.098}, {tiago_detail::kHalfPi, 0, 0}},

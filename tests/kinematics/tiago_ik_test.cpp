@@ -39,27 +39,50 @@ double pose_distance(const math::Pose<double>& a, const math::Pose<double>& b) {
 
 TEST(TiagoProfile, ToolTransform_EqualsTheComposedUrdfChain) {
   // arm_7_link -> arm_tool_link -> wrist_ft_link -> wrist_ft_tool_link -> gripper_link ->
-  // gripper_grasping_frame, as the xacros give them (right arm, reflect = 1).
-  const math::Pose<double> composed =
-      origin(0, 0, 0.046, 90, -90, 180) * origin(0.0157 * 0.5, 0, 0, 90, 0, 90) *
-      origin(0, 0, 0.0157 * 0.5 + 0.00975 * 0.5, -90, -90, 0) * origin(0.01, 0, 0, 90, 90, -90) *
-      origin(0, 0, -0.13, -90, 90, 0);
-  const auto tool = math::pose_from_origin<double>(kTiagoSpec.arms[kRight].tool);
-  EXPECT_LT(pose_distance(composed, tool), 1e-12);
+  // gripper_grasping_frame, as the xacros give them (reflect = 1 right, -1 left; only
+  // arm_tool_joint depends on it), with the grasping frame's 1.5708 read as 90 deg.
+  for (const std::size_t side : {kLeft, kRight}) {
+    const double r = side == kRight ? 1.0 : -1.0;
+    const math::Pose<double> composed =
+        origin(0, 0, 0.046 * r, 90, -90 * r, 180) * origin(0.0157 * 0.5, 0, 0, 90, 0, 90) *
+        origin(0, 0, 0.0157 * 0.5 + 0.00975 * 0.5, -90, -90, 0) * origin(0.01, 0, 0, 90, 90, -90) *
+        origin(0, 0, -0.13, -90, 90, 0);
+    const auto tool = math::pose_from_origin<double>(kTiagoSpec.arms[side].tool);
+    EXPECT_LT(pose_distance(composed, tool), 1e-12) << "side " << side;
+  }
   EXPECT_NEAR(robots::tiago_detail::kGraspOffsetM, 0.206575, 1e-12);
 }
 
-TEST(TiagoProfile, Arms_AreMirrorImagesAtEqualJoints) {
+TEST(TiagoProfile, Arms_AreMirrorImagesButForArm3sOffset_AtEqualJoints) {
+  // What the description has: reflect mirrors every origin but arm_3's z = -0.0015, which
+  // is the same on both arms. So at equal joints the left arm's frames are the mirror
+  // images (M = diag(1, -1, 1)) of the right's, up to axis flips, and from joint 3 outward
+  // every point of the left arm sits 2 x 0.0015 m = 3 mm from the mirror image, along
+  // -axis 2 (the z of arm_left_2_link, which only q1 turns): forward at q = 0.
   const ChainKinematics<double, 7> left(kTiagoSpec.arms[kLeft]);
   const ChainKinematics<double, 7> right(kTiagoSpec.arms[kRight]);
   const Eigen::Matrix3d m = Eigen::Vector3d(1, -1, 1).asDiagonal();
   std::mt19937_64 rng(7);
-  for (int n = 0; n < 200; ++n) {
-    const auto q = testing::random_joints(right, rng);
-    const auto l = left.fk(q);
-    const auto r = right.fk(q);
-    EXPECT_LT((l.translation - m * r.translation).norm(), 1e-12);
-    EXPECT_LT((l.rotation - m * r.rotation * m).norm(), 1e-12);
+  for (int n = 0; n < 1000; ++n) {
+    const auto q = n == 0 ? std::array<double, 7>{} : testing::random_joints(right, rng);
+    std::array<math::Pose<double>, 8> fl{};
+    std::array<math::Pose<double>, 8> fr{};
+    left.frames(q, fl);
+    right.frames(q, fr);
+    const Eigen::Vector3d offset = -0.003 * fl[1].rotation.col(2);
+    for (std::size_t i = 0; i < 8; ++i) {
+      const Eigen::Vector3d expected = i < 2 ? Eigen::Vector3d::Zero() : offset;
+      EXPECT_LT((fl[i].translation - m * fr[i].translation - expected).norm(), 1e-12)
+          << "frame " << i;
+      // Rotations: the mirror image, each column up to its sign (the axes flip).
+      const Eigen::Matrix3d d = (m * fr[i].rotation * m).transpose() * fl[i].rotation;
+      EXPECT_LT((d.cwiseAbs() - Eigen::Matrix3d::Identity()).norm(), 1e-12) << "frame " << i;
+    }
+    // The grasping frame is the exact mirror image.
+    EXPECT_LT((fl[7].rotation - m * fr[7].rotation * m).norm(), 1e-12);
+    if (n == 0) {
+      EXPECT_LT((offset - Eigen::Vector3d(0.003, 0, 0)).norm(), 1e-15);
+    }
   }
 }
 
