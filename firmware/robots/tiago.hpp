@@ -97,7 +97,7 @@ inline constexpr RobotSpec kTiagoSpec{
     // 0.1 m below torso_lift_link, gripper pointing forward and 34 deg down; every joint
     // >= 0.25 rad inside its soft limits and q6 = -1 rad, well off the wrist singularity
     // (docs/robots.md). Equal joint values on both arms give mirror-image poses but for
-    // arm_3's 3 mm (the left arm's grasping point is 3 mm along axis 2 from the mirror).
+    // arm_3's offset: the left grasping point is 3 mm off the mirror image, along -axis 2.
     {{{0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}, {0.36, -0.84, 1.18, 2.03, 0.0, -1.0, -1.05}}},
     {{{0.182, 0, 0}, {0, 0, 0}},
      {{0.005, 0, 0.098}, {tiago_detail::kHalfPi, 0, 0}},
