@@ -19,8 +19,10 @@ namespace teleop::hal {
 /// The two directions of the page's link and the owner's standing.
 class PagePort {
  public:
-  /// Messages from the owner waiting for the tick: at 120 Hz, half a second of them.
-  static constexpr std::size_t kInboundSlots = 64;
+  /// Messages from the owner waiting for the tick: as many as one tick may judge (the link's
+  /// budget), two seconds of a 120 Hz headset, so that a burst after the server's thread was
+  /// held up (the messages queue in TCP meanwhile) still reaches the tick whole. 384 kB.
+  static constexpr std::size_t kInboundSlots = 257;
   /// One MTU, as on UDP: anything larger is counted oversize by the link.
   static constexpr std::size_t kInboundBytes = 1500;
   static constexpr std::size_t kOutboundSlots = 8;

@@ -248,7 +248,9 @@ TEST_F(PageServerTest, Stranger_WithoutTheKey_HoldsTheSlotOnlyForTheGrace_AndIsT
 }
 
 TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
-  // A genuine session, recorded on the wire, then closed.
+  // A genuine session, recorded on the wire, then closed. Each packet goes once the last
+  // was judged, so every recorded one reached the robot (a held-back packet is another
+  // attack, bounded by freshness).
   PageClient& real = clients_.connect(server_->listen_port());
   Sender s(operator_auth_, 0x0ec);
   std::vector<Bytes> recorded;
@@ -261,14 +263,13 @@ TEST_F(PageServerTest, Replayer_OfARecordedSession_CannotKeepTheSlot) {
           (void)s.accept_status(b, hal::monotonic_ns(), st);
         }
         real.binary.clear();
-        if (real.open && real.to_send.empty()) {
+        if (real.open && real.to_send.empty() &&
+            link_.counters().page_messages == recorded.size()) {
           recorded.push_back(packet(s));
           clients_.send(real, recorded.back());
         }
         tick();
       }));
-  // Every recorded packet reached the robot (a held-back one is another attack, bounded by
-  // freshness); then the page closes.
   ASSERT_TRUE(clients_.pump([&] { return link_.counters().page_messages == recorded.size(); },
                             kPumpMs, [&] { tick(); }))
       << link_.counters().page_messages << " of " << recorded.size() << ", ring full "

@@ -46,7 +46,7 @@ struct PageServerCounters {
   std::uint32_t refused = 0;      ///< closed with 4001: another operator was live
   std::uint32_t displaced = 0;    ///< owners closed with 4002 for a new connection
   std::uint32_t bad_upgrade = 0;  ///< upgrades refused: wrong path or cross-site origin
-  std::uint32_t ring_full = 0;    ///< messages dropped: the tick had not taken the last 63
+  std::uint32_t ring_full = 0;    ///< messages dropped: the tick had not taken the last 256
   std::uint32_t notices = 0;      ///< rejection notices sent to the owner
   std::uint32_t statuses = 0;     ///< status packets written to the owner
   std::uint32_t frames = 0;       ///< camera pictures written to the owner
