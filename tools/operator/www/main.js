@@ -228,12 +228,21 @@ function onXrFrame(frame, refSpace) {
 }
 
 // Loaded before any button is pressed: requestSession needs the click's user activation,
-// which a first module load inside the click could outlast.
-async function loadXrView() {
-  const { XrView } = await import('./xr_view.js');
-  app.xrView = new XrView($('panel'), onXrFrame, () => {
-    app.mode = 'desktop';
+// which a first module load inside the click could outlast. One load, shared: a click on
+// "Enter VR" while it is under way waits for it rather than making a second view (whose
+// frames would then update the other view's panel texture, freezing the one shown).
+let xrViewLoad = null;
+
+function loadXrView() {
+  xrViewLoad ??= import('./xr_view.js').then(({ XrView }) => {
+    app.xrView = new XrView($('panel'), onXrFrame, () => {
+      app.mode = 'desktop';
+    });
+  }).catch((e) => {
+    xrViewLoad = null;  // a later click tries again
+    throw e;
   });
+  return xrViewLoad;
 }
 
 async function enterXr(mode) {
