@@ -34,3 +34,8 @@ foreach(area ${teleop_test_areas})
     add_subdirectory(${area})
   endif()
 endforeach()
+# The operator's web page, in node and in a real browser against teleop_onboard (native
+# builds: the browser and the page server are the host's).
+if(TARGET teleop_onboard AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(operator)
+endif()

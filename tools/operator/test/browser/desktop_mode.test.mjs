@@ -1,0 +1,163 @@
+// Desktop mode (no WebXR device; iwer is not installed): the documented key map engages and
+// moves the left arm and closes its gripper, a scripted standard-mapping gamepad's left stick
+// drives the base, a second page is refused while this one is live, and closing the page
+// stops the base within the core's default link timeout (0.1 s: the desktop page sends at
+// 90 Hz from a timer, without the emulated headset's software rendering).
+
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { SKIP, freshInputs, jointChange, launchBrowser, linkLine, openPage, pageState,
+         screenshotDir, startRobot, stopAfterLastPacket, timeoutTicks,
+         waitState } from './harness.mjs';
+
+const opts = { skip: SKIP };
+let robot = null;
+let chrome = null;
+let page = null;
+// Robot ticks of the statuses the page had accepted: before an action (a lower bound of the
+// tick it reached the robot) or when its effect was seen (an upper bound of its effect).
+const marks = {};
+let run = null;
+
+before(async () => {
+  if (SKIP) return;
+  robot = await startRobot({ scene: 'base_arm', seconds: 90 });
+  // The page's 960 x 540 panel and its controls, whole.
+  chrome = await launchBrowser({ width: 1100, height: 900 });
+});
+
+after(async () => {
+  await chrome?.close();
+  await robot?.dispose();
+});
+
+const tick = async () => (await pageState(page)).status.tick;
+const stick = (axes) => page.evaluate((a) => globalThis.testGamepad.set({ axes: a }), axes);
+
+test('without a headset the page runs in desktop mode', opts, async () => {
+  page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, gamepad: true });
+  const s = await waitState(page, (st) => st.status !== null && st.xrModes.length === 0 &&
+                                          st.input !== null);
+  assert.equal(s.mode, 'desktop');
+  assert.equal(s.input.device, 1);
+  assert.equal(await page.$eval('#enter-vr', (e) => e.hidden), true);
+  assert.equal(await page.$eval('#xr-message', (e) => e.textContent),
+               'no headset here: desktop mode (keys below)');
+  assert.deepEqual(page.problems, []);
+});
+
+test('R engages the left arm, W moves it forward', opts, async () => {
+  let s = await pageState(page);
+  assert.equal(s.status.arms[0].engaged, false);
+  marks.idle = s.status.tick;
+  await page.keyboard.down('KeyR');
+  s = await waitState(page, (st) => st.status.arms[0].engaged);
+  marks.engaged = s.status.tick;
+  await page.keyboard.up('KeyR');
+  s = await waitState(page, (st) => st.input.hands[0].grip === 0);
+  assert.equal(s.status.arms[0].engaged, true);  // the clutch toggles
+  const z0 = s.input.hands[0].position[2];
+  const e0 = s.status.arms[0].extensionM;
+  await page.keyboard.down('KeyW');  // left hand forward (-z) at 0.3 m/s while held
+  await waitState(page, (st, z) => st.input.hands[0].position[2] < z - 0.12, z0);
+  await page.keyboard.up('KeyW');
+  s = await waitState(page, (st, e) => st.status.arms[0].extensionM > e + 0.05, e0);
+  marks.moved = s.status.tick;
+  assert.equal(s.status.arms[0].engaged, true);
+  assert.equal(s.status.arms[1].engaged, false);
+});
+
+test('F closes the left gripper while held', opts, async () => {
+  marks.trigger = await tick();
+  await page.keyboard.down('KeyF');
+  const s = await waitState(page, (st) => st.status.arms[0].gripperClosed);
+  marks.closed = s.status.tick;
+  assert.equal(s.input.hands[0].trigger, 1);
+});
+
+test('the gamepad\'s left stick drives the base', opts, async () => {
+  marks.drive = await tick();
+  await stick([0, -1, 0, 0]);  // up: the Gamepad API's y points down
+  await waitState(page, (st) => st.input.hands[0].pad[1] === 1);
+  await robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
+  const gui = await page.evaluate(() => globalThis.teleopPage.gui());
+  assert.equal(gui.arms[0].state, 'ACTIVE');
+  await page.waitForFunction(() => globalThis.teleopPage.gui().link.text === 'LINK OK',
+                             { timeout: 20000, polling: 20 });
+  // The page down to the key table's summary line.
+  const height = await page.$eval('#keys', (e) => Math.ceil(e.getBoundingClientRect().bottom) + 12);
+  const width = await page.evaluate(() => document.documentElement.clientWidth);
+  await page.screenshot({ path: path.join(screenshotDir(robot.dir), 'operator_desktop.png'),
+                          clip: { x: 0, y: 0, width, height } });
+  await stick([0, 0, 0, 0]);
+  await page.keyboard.up('KeyF');
+  await waitState(page, (st) => st.input.hands[0].pad[1] === 0 && st.input.hands[0].trigger === 0);
+  marks.released = await tick();
+});
+
+test('a second page is refused while the first is live', opts, async () => {
+  const second = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex });
+  const s = await waitState(second, (st) => st.link.state === 'refused');
+  assert.equal(s.link.closeCode, 4001);
+  assert.equal(s.link.closeReason, 'another operator is connected');
+  await second.waitForFunction(
+    () => document.getElementById('link-line').textContent.includes('another operator is connected'),
+    { timeout: 20000, polling: 20 });
+  assert.equal(await linkLine(second), 'refused by the robot: another operator is connected');
+  assert.equal(await second.$eval('#reconnect', (e) => e.hidden), false);
+  await second.close();
+  // The first page kept the robot.
+  await page.bringToFront();
+  const t = await tick();
+  const after1 = await waitState(page, (st, t0) => st.status.tick > t0 + 100, t);
+  assert.equal(after1.link.state, 'open');
+  assert.equal(after1.status.inputFlags, 0);
+});
+
+test('closing the page stops the base within the default link timeout', opts, async () => {
+  marks.drive2 = await tick();
+  await stick([0, -1, 0, 0]);
+  await robot.waitForRows('the base command', (r) => r.some((x) => x.tick > marks.drive2 && x.base_vx > 0.1));
+  const lastSeen = await tick();
+  await page.close();
+  page = null;
+  await robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 250);
+  run = await robot.stop();
+  assert.equal(run.code, 0, run.stderr);
+  const limit = timeoutTicks(run.measures);
+  assert.equal(limit, 50);  // input_timeout_s = 0.1 at 500 Hz: the core's default
+  const log = run.log;
+  const { last, stop, ticks } = stopAfterLastPacket(log);
+  assert.ok(last > 0 && log[last].tick >= lastSeen, `last packet at row ${last}`);
+  assert.ok(log[last].base_vx > 0.1, `driving at the last packet: ${log[last].base_vx} m/s`);
+  assert.ok(stop > last, 'the base command went to zero');
+  assert.ok(ticks <= limit + 1 && ticks > 1, `zero ${ticks} ticks after the last packet (limit ${limit})`);
+  assert.equal(log[stop].input_lost, 1);
+  assert.equal(log[stop - 1].input_lost, 0);
+});
+
+test('the robot\'s log shows the arm engaged and moved, the gripper closed, the base driven', opts, () => {
+  assert.ok(run !== null, 'the robot was stopped by the previous test');
+  const log = run.log;
+  const at = (t) => log.find((r) => r.tick >= t);
+  const first = log.find((r) => r.left_engaged === 1);
+  assert.ok(first.tick > marks.idle && first.tick <= marks.engaged, `engaged at ${first.tick}`);
+  assert.equal(at(marks.moved).left_engaged, 1);
+  assert.ok(log.every((r) => r.right_engaged === 0));
+  const moveRad = jointChange(at(marks.engaged), at(marks.moved), 'left');
+  assert.ok(moveRad > 0.02, `left joints moved ${moveRad} rad`);
+  assert.ok(jointChange(at(marks.idle), at(marks.moved), 'right') < 1e-6);
+  const open = at(marks.trigger).left_gripper;
+  const closing = log.filter((r) => r.tick >= marks.closed && r.tick <= marks.released)
+    .map((r) => r.left_gripper);
+  assert.ok(Math.min(...closing) < 0.5 * open, `left gripper ${open} m -> ${Math.min(...closing)} m`);
+  assert.ok(log.filter((r) => r.tick < marks.drive).every((r) => r.base_vx === 0));
+  const driving = log.filter((r) => r.tick >= marks.drive && r.tick <= marks.released);
+  assert.ok(Math.max(...driving.map((r) => r.base_x)) > at(marks.drive).base_x + 0.05);
+  const fresh = freshInputs(log);
+  assert.ok(fresh > 100 && run.measures.link.accepted >= fresh, JSON.stringify(run.measures.link));
+  assert.equal(run.measures.link.bad_tag, 0);
+  assert.equal(run.measures.page.connections, 2);
+  assert.equal(run.measures.page.refused, 1);
+});
