@@ -14,6 +14,7 @@
 // Every wait is on a condition (the page's debug hook, its visible text, the robot's log)
 // with a bound; nothing asserts on the wall clock.
 
+import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
 import { closeSync, existsSync, fstatSync, mkdirSync, mkdtempSync, openSync, readFileSync,
          readSync, rmSync, writeFileSync } from 'node:fs';
@@ -34,15 +35,15 @@ export const SKIP = ONBOARD_EXE === ''
   : false;
 
 /**
- * The robot's parameters for runs driven by an emulated headset. iwer renders the headset's
- * view with three.js on Chromium's software rasterizer, and the page sends one packet per XR
- * frame: on a loaded two-core machine that is 10 to 60 frames a second, with gaps up to
- * about 100 ms, the core's default link timeout (input_timeout_s = 0.1), after which every
- * arm pauses until it is engaged again. A real headset runs at 72-120 Hz; these runs give
- * the link 1 s (the parameter's bound). The default timeout is tested in desktop mode,
- * whose 90 Hz timer does not render in WebGL (desktop_mode.test.mjs).
+ * The robot's parameters for the runs that engage arms. The core pauses every arm when no
+ * packet came for input_timeout_s (default 0.1 s), and a packet gap that long is not rare
+ * here: iwer's layer is rendered by three.js on Chromium's software rasterizer and the page
+ * sends one packet per XR frame, 10 to 60 a second on a loaded two-core machine; and with
+ * other builds and tests on the same two cores even the desktop page's 90 Hz timer, or the
+ * robot's page server, is sometimes held up longer. These runs give the link 1 s (the
+ * parameter's bound); link_timeout.test.mjs keeps the default and checks it.
  */
-export const HEADSET_PARAMS = Object.freeze(['input_timeout_s=1']);
+export const PATIENT_LINK_PARAMS = Object.freeze(['input_timeout_s=1']);
 
 /** Bounds of the waits [ms]: generous, the machine may be loaded; a pass never waits them. */
 export const PAGE_TIMEOUT_MS = 20000;
@@ -275,16 +276,33 @@ export function timeoutTicks(measures) {
 }
 
 /**
- * In a log whose operator went away: the row of the last packet (the last tick whose input
- * was received anew) and the first row after it with a zero base command (-1: none).
+ * Asserts, on the log of a run whose operator went away after the robot's tick `lastSeen`
+ * while driving the base, that the base's command went to zero because of the link timeout
+ * and no later than it allows: the last packet (the last tick whose input was received
+ * anew) found the base driven; every tick after it kept a non-zero command until the first
+ * zero one, on which the core reported the input lost, at most `limit` + 1 ticks after the
+ * last packet (the core's watchdog: lost once more than `limit` ticks passed without a new
+ * sample). Returns {last, stop, ticks} (rows, and the ticks between them).
  */
-export function stopAfterLastPacket(log) {
+export function assertStopAfterLastPacket(log, lastSeen, limit) {
   let last = -1;
   for (let i = 1; i < log.length; ++i) {
     if (log[i].input_rx !== log[i - 1].input_rx) last = i;
   }
-  const stop = last < 0 ? -1 : log.findIndex((r, i) => i > last && baseCommandZero(r));
-  return { last, stop, ticks: stop < 0 ? null : log[stop].tick - log[last].tick };
+  assert.ok(last > 0 && log[last].tick >= lastSeen, `the last packet at row ${last}`);
+  const stop = log.findIndex((r, i) => i > last && baseCommandZero(r));
+  assert.ok(stop > last, 'the base command went to zero');
+  const ticks = log[stop].tick - log[last].tick;
+  assert.ok(ticks <= limit + 1, `zero ${ticks} ticks after the last packet (limit ${limit})`);
+  for (let i = last; i < stop; ++i) {
+    assert.ok(log[i].base_vx > 0, `the base driven at tick ${log[i].tick}: ${log[i].base_vx} m/s`);
+    assert.equal(log[i].input_lost, 0);
+  }
+  assert.equal(log[stop].input_lost, 1);
+  // Driven, not creeping: the command reached 0.1 m/s within the timeout before the end.
+  const recent = log.filter((r) => r.tick > log[last].tick - 2 * limit && r.tick <= log[last].tick);
+  assert.ok(Math.max(...recent.map((r) => r.base_vx)) > 0.1, 'the base was driven');
+  return { last, stop, ticks };
 }
 
 /** How many ticks of the log took a new packet. */

@@ -6,8 +6,8 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { HEADSET_PARAMS, SKIP, enterVr, grabXrLayer, launchBrowser, openPage, pageState,
-         screenshotDir, startRobot, waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, enterVr, grabXrLayer, launchBrowser, openPage,
+         pageState, screenshotDir, startRobot, waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
 let robot = null;
@@ -15,7 +15,7 @@ let chrome = null;
 
 before(async () => {
   if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: HEADSET_PARAMS });
+  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS });
   // A larger layer and a 60 degree field of view (iwer's default is 90) put the panel's
   // 960 x 540 pixels on about as many of the layer's.
   chrome = await launchBrowser({ width: 1280, height: 800 });

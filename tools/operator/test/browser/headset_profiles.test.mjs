@@ -5,8 +5,8 @@
 
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { HEADSET_PARAMS, SKIP, enterVr, launchBrowser, openPage, pageState, startRobot,
-         waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, enterVr, launchBrowser, openPage, pageState,
+         startRobot, waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
 let robot = null;
@@ -15,7 +15,7 @@ const marks = {};
 
 before(async () => {
   if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: HEADSET_PARAMS });
+  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS });
   chrome = await launchBrowser();
 });
 

@@ -7,8 +7,9 @@
 
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { HEADSET_PARAMS, SKIP, enterVr, freshInputs, jointChange, launchBrowser, openPage, pageState,
-         startRobot, stopAfterLastPacket, timeoutTicks, waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, assertStopAfterLastPacket, enterVr, freshInputs, jointChange,
+         launchBrowser, openPage, pageState, startRobot, timeoutTicks,
+         waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
 let robot = null;
@@ -22,7 +23,7 @@ let run = null;    // what teleop_onboard left when stopped
 before(async () => {
   if (SKIP) return;
   // base_arm: the base and both arms free, the room clear ahead of the robot.
-  robot = await startRobot({ scene: 'base_arm', seconds: 90, params: HEADSET_PARAMS });
+  robot = await startRobot({ scene: 'base_arm', seconds: 90, params: PATIENT_LINK_PARAMS });
   chrome = await launchBrowser();
 });
 
@@ -103,21 +104,12 @@ test('closing the page stops the base within the link timeout', opts, async () =
   await page.close();
   page = null;
   // Robot time, not wall time: wait until the log is well past the timeout.
-  const limit = 500;  // HEADSET_PARAMS: 1 s at 500 Hz (checked below)
+  const limit = 500;  // PATIENT_LINK_PARAMS: 1 s at 500 Hz (checked below)
   await robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 2 * limit);
   run = await robot.stop();
   assert.equal(run.code, 0, run.stderr);
   assert.equal(timeoutTicks(run.measures), limit);
-  const log = run.log;
-  const { last, stop, ticks } = stopAfterLastPacket(log);
-  assert.ok(last > 0 && log[last].tick >= lastSeen, `last packet at row ${last}`);
-  assert.ok(log[last].base_vx > 0.1, `driving at the last packet: ${log[last].base_vx} m/s`);
-  assert.ok(stop > last, 'the base command went to zero');
-  // The core declares the link lost once more than `limit` ticks passed without a new
-  // sample, and the base's command is zero on that tick.
-  assert.ok(ticks <= limit + 1 && ticks > 1, `zero ${ticks} ticks after the last packet (limit ${limit})`);
-  assert.equal(log[stop].input_lost, 1);
-  assert.equal(log[stop - 1].input_lost, 0);
+  assertStopAfterLastPacket(run.log, lastSeen, limit);
 });
 
 test('the robot\'s log shows the arm engaged and moved, the gripper closed, the base driven', opts, () => {
