@@ -16,6 +16,7 @@
 
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
+import { randomBytes } from 'node:crypto';
 import { closeSync, existsSync, fstatSync, mkdirSync, mkdtempSync, openSync, readFileSync,
          readSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -72,16 +73,21 @@ export function screenshotDir(fallback) {
 
 // ---- the robot ----
 
-/** 64 hex digits, never all zeros: a key the page accepts but the robot does not know. */
+/** A random key other than `keyHex` (never all zeros): one the page takes, the robot does not. */
 export function otherKeyHex(keyHex) {
-  const flipped = [...keyHex].map((c) => (parseInt(c, 16) ^ 0x5).toString(16)).join('');
-  return flipped === keyHex ? keyHex.replace(/^./, (c) => (c === '1' ? '2' : '1')) : flipped;
+  for (;;) {
+    const k = randomBytes(32).toString('hex');
+    if (k !== keyHex && /[^0]/.test(k)) {
+      return k;
+    }
+  }
 }
 
 /**
  * Starts teleop_onboard with the simulated robot in `scene`, its link on UDP 127.0.0.1:0 and
- * the page on 127.0.0.1:0, for at most `seconds`. Resolves when it has printed both
- * addresses: {url, keyHex, dir, outDir, stop(), tailRows(n), waitForRows(pred), lines}.
+ * the page on 127.0.0.1:0, for at most `seconds`, with `params` (--param NAME=VALUE each).
+ * Resolves when it has printed both addresses: {url, keyHex, dir, outDir, lines, stop(),
+ * dispose(), tailRows(), waitForRows(what, pred)}.
  */
 export async function startRobot({ scene, seconds, params = [] }) {
   const tmp = tempDir('teleop-browser-');
@@ -103,6 +109,7 @@ export async function startRobot({ scene, seconds, params = [] }) {
   let stderr = '';
   const exited = new Promise((resolve) => {
     proc.on('exit', (code, signal) => resolve({ code, signal }));
+    proc.on('error', (e) => resolve({ code: null, signal: null, error: e.message }));
   });
   let exit = null;
   exited.then((e) => { exit = e; });
@@ -125,10 +132,20 @@ export async function startRobot({ scene, seconds, params = [] }) {
       }
     });
     proc.stderr.on('data', (chunk) => { stderr += chunk.toString(); });
-    exited.then((e) => reject(new Error(
-      `teleop_onboard exited (${e.code ?? e.signal}) before listening: ${stderr}${lines.join('\n')}`)));
+    exited.then((e) => reject(new Error(`${ONBOARD_EXE} ended (${e.error ?? e.code ?? e.signal}) ` +
+                                        `before listening: ${stderr}${lines.join('\n')}`)));
   });
-  const url = await withTimeout(addresses, ROBOT_START_TIMEOUT_MS, 'teleop_onboard to listen');
+  let url;
+  try {
+    url = await withTimeout(addresses, ROBOT_START_TIMEOUT_MS, 'teleop_onboard to listen');
+  } catch (e) {
+    if (exit === null) {
+      proc.kill('SIGKILL');
+      await exited;
+    }
+    tmp.remove();
+    throw e;
+  }
   const logFile = path.join(outDir, 'log.csv');
   const robot = {
     url,
@@ -197,7 +214,7 @@ export function readMeasures(outDir) {
 
 // ---- the tick log ----
 
-let header = null;
+const headers = new Map();  // log file -> its columns
 
 function parseRows(text, columns) {
   const rows = [];
@@ -216,15 +233,18 @@ function parseRows(text, columns) {
 }
 
 function logColumns(logFile) {
-  if (header === null) {
+  if (!headers.has(logFile)) {
     const fd = openSync(logFile, 'r');
     const buf = Buffer.alloc(4096);
     const n = readSync(fd, buf, 0, buf.length, 0);
     closeSync(fd);
-    const first = buf.subarray(0, n).toString('utf8').split('\n')[0];
-    header = first.split(',');
+    const text = buf.subarray(0, n).toString('utf8');
+    if (!text.includes('\n')) {
+      return null;  // not even the header is out yet
+    }
+    headers.set(logFile, text.slice(0, text.indexOf('\n')).split(','));
   }
-  return header;
+  return headers.get(logFile);
 }
 
 /** The whole log: an array of rows, each column by name (numbers), plus input_rx (text). */
@@ -243,6 +263,9 @@ function readTail(logFile, bytes) {
       return [];
     }
     const columns = logColumns(logFile);
+    if (columns === null) {
+      return [];
+    }
     const start = Math.max(0, size - bytes);
     const buf = Buffer.alloc(size - start);
     const n = readSync(fd, buf, 0, buf.length, start);
