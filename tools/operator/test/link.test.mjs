@@ -10,7 +10,7 @@ import { EXAMPLE_KEY, loadStatusVectors, webcrypto } from './helpers.mjs';
 import { HmacAuth, encodeStatus, readHeader } from '../www/packet.js';
 import { CameraFormat, encodeCameraFrame } from '../www/camera.js';
 import { OperatorSession } from '../www/session.js';
-import { LINK_SUBPROTOCOL, Link, LinkState, REJECTED_MESSAGE, linkUrl } from '../www/link.js';
+import { LATE_MESSAGE, LINK_SUBPROTOCOL, Link, LinkState, REJECTED_MESSAGE, linkUrl } from '../www/link.js';
 import { sanitizeInput } from '../www/sanitize.js';
 
 const SESSION = 0x1111222233334444n;
@@ -146,6 +146,28 @@ describe('Link', () => {
     assert.equal(link.view().rejected, null, 'reports come each second while it lasts');
     ws.message(JSON.stringify({ type: 'link', rejected: 3, verdict: 'stale' }));
     assert.equal(link.view().warning, 'the robot rejects our packets (stale)');
+  });
+
+  test('genuine statuses that arrive too late say the page is slow, not the key wrong', async () => {
+    ws.open();
+    await link.sendInput(input);
+    ws.message((await statusBytes(1n)).buffer);  // the freshness baseline
+    await link.whenIdle();
+    assert.equal(link.view().warning, null);
+    // From now on every status is read 1.2 s after the robot stamped it.
+    for (let c = 2n; c < 6n; ++c) {
+      const late = await statusBytes(c);
+      now += 300;
+      await link.sendInput(input);
+      ws.message(late.buffer);
+      await link.whenIdle();
+    }
+    now += 1;
+    assert.ok(link.view().statusAgeMs >= 1000);
+    assert.equal(link.view().warning, LATE_MESSAGE);
+    now += 1100;
+    await link.sendInput(input);
+    assert.equal(link.view().warning, REJECTED_MESSAGE, 'and no status at all is the key again');
   });
 
   test('no status for a second while sending shows the same warning', async () => {

@@ -30,6 +30,9 @@ export const MAX_BUFFERED_BYTES = 16384;
 const WS_OPEN = 1;
 
 export const REJECTED_MESSAGE = 'the robot rejects our packets: wrong key?';
+/** The robot answers with genuine statuses, but too late to use (older than the freshness
+ *  bound when read): this page, its machine or the network is slow, not the key wrong. */
+export const LATE_MESSAGE = 'the robot answers, but its statuses arrive too late: this page or the network is slow';
 
 /** Connection states. */
 export const LinkState = Object.freeze({
@@ -72,6 +75,7 @@ export class Link {
     this.closedAtMs_ = 0;
     this.openedAtMs_ = null;
     this.lastStatusMs_ = null;
+    this.lastLateStatusMs_ = null;
     this.lastSendMs_ = null;
     this.rejected_ = null;  // {count, verdict, atMs}
     this.lastPacket_ = null;
@@ -189,7 +193,9 @@ export class Link {
           ? REJECTED_MESSAGE
           : `the robot rejects our packets (${r.verdict})`;
       } else if (sending && since !== null && nowMs - since >= NO_STATUS_WARNING_MS) {
-        warning = REJECTED_MESSAGE;
+        const late = this.lastLateStatusMs_ !== null &&
+          nowMs - this.lastLateStatusMs_ < NO_STATUS_WARNING_MS;
+        warning = late ? LATE_MESSAGE : REJECTED_MESSAGE;
       }
     } else if (this.state_ === LinkState.REFUSED) {
       warning = `refused by the robot: ${this.closeReason_ || `close code ${this.closeCode_}`}`;
@@ -245,6 +251,8 @@ export class Link {
         if (verdict === StatusVerdict.ACCEPTED || verdict === StatusVerdict.REBOUND) {
           this.lastStatusMs_ = this.nowMs_();
           this.onStatus_(status, verdict);
+        } else if (verdict === StatusVerdict.STALE || verdict === StatusVerdict.LATE) {
+          this.lastLateStatusMs_ = this.nowMs_();  // genuine (its tag passed), but too old
         }
       }));
     } else if (m === CAMERA_MAGIC) {
