@@ -66,10 +66,15 @@ test('R engages the left arm, W moves it forward', opts, async () => {
 
 test('F closes the left gripper while held', opts, async () => {
   marks.trigger = await tick();
+  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const openM = before[before.length - 1].left_gripper;
   await page.keyboard.down('KeyF');
   const s = await waitState(page, (st) => st.status.arms[0].gripperClosed);
   marks.closed = s.status.tick;
   assert.equal(s.input.hands[0].trigger, 1);
+  // Held until the fingers have closed past half their opening, however slow the machine.
+  await robot.waitForRows('the left gripper closing', (rows) =>
+    rows.some((r) => r.tick >= marks.closed && r.left_gripper < 0.5 * openM));
 });
 
 test('the gamepad\'s left stick drives the base', opts, async () => {

@@ -82,11 +82,17 @@ test('the right grip engages the right arm and the controller moves it', opts, a
 
 test('the right trigger closes the right gripper', opts, async () => {
   marks.trigger = (await pageState(page)).status.tick;
+  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const openM = before[before.length - 1].right_gripper;
   await controller('right', (c) => c.updateButtonValue('trigger', 1));
   const s = await waitState(page, (st) => st.status.arms[1].gripperClosed);
   marks.gripper = s.status.tick;
   assert.equal(s.input.hands[1].trigger, 1);
   assert.equal(s.status.arms[1].engaged, true);
+  // The fingers close past half their opening before the test goes on, however slow the
+  // machine: the log's check below then does not depend on how long the run lasts.
+  await robot.waitForRows('the right gripper closing', (rows) =>
+    rows.some((r) => r.tick >= marks.gripper && r.right_gripper < 0.5 * openM));
 });
 
 test('the left thumbstick drives the base', opts, async () => {
