@@ -79,9 +79,14 @@ test('F closes the left gripper while held', opts, async () => {
 
 test('the gamepad\'s left stick drives the base', opts, async () => {
   marks.drive = await tick();
+  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const x0 = before[before.length - 1].base_x;
   await stick([0, -1, 0, 0]);  // up: the Gamepad API's y points down
   await waitState(page, (st) => st.input.hands[0].pad[1] === 1);
   await robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
+  // Held until the base has gone 5 cm, however slow the machine: the log's check below then
+  // does not depend on how long the stick was held.
+  await robot.waitForRows('the base moving', (r) => r.some((x) => x.base_x > x0 + 0.06));
   const gui = await page.evaluate(() => globalThis.teleopPage.gui());
   assert.equal(gui.arms[0].state, 'ACTIVE');
   await page.waitForFunction(() => globalThis.teleopPage.gui().link.text === 'LINK OK',

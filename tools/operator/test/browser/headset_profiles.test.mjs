@@ -41,10 +41,16 @@ test('a Quest Pro maps to the fallback row and engages the right arm', opts, asy
   assert.equal(s.input.hands[1].grip, 1);
   await button(page, 'right', 'squeeze', 0);
   marks.proTrigger = (await pageState(page)).status.tick;
+  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const openM = before[before.length - 1].right_gripper;
   await button(page, 'right', 'trigger', 1);
   s = await waitState(page, (st) => st.status.arms[1].gripperClosed);
   marks.proClosed = s.status.tick;
   assert.equal(s.status.arms[1].engaged, true);
+  // The fingers close past half their opening before this page goes, however slow the
+  // machine: the log's check below then does not depend on it.
+  await robot.waitForRows('the right gripper closing', (rows) =>
+    rows.some((r) => r.tick >= marks.proClosed && r.right_gripper < 0.5 * openM));
   assert.deepEqual(page.problems, []);
   await page.close();
 });

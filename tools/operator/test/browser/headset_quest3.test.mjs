@@ -102,6 +102,9 @@ test('the left thumbstick drives the base', opts, async () => {
   // The robot's command ramps up to its cap: wait for it in the robot's own log.
   const rows = await robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
   assert.ok(rows.at(-1).base_x > 0);
+  // Held until the base has gone 5 cm, however slow the machine (the log's check below).
+  await robot.waitForRows('the base moving', (r) =>
+    r.some((x) => x.tick >= marks.drive && x.base_x > rows.at(-1).base_x + 0.06));
 });
 
 test('closing the page stops the base within the link timeout', opts, async () => {
