@@ -17,3 +17,6 @@ if(orocos_kdl_FOUND)
   target_include_directories(bench_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(bench_ik PRIVATE ${orocos_kdl_LIBRARIES})
 endif()
+# The hard IK target families (tests/kinematics/hard_targets.hpp), a separate executable so
+# that it builds and runs on its own.
+teleop_add_bench(bench_ik_hard SOURCES bench_ik_hard.cpp)
