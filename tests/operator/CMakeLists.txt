@@ -15,8 +15,16 @@ set_tests_properties(OperatorPage.NodeUnitTests PROPERTIES TIMEOUT 120)
 
 # One test file at a time: each starts its own teleop_onboard and Chromium. The screenshots
 # (operator_headset.png, operator_desktop.png) are left in this build directory.
+# One file at a time (each starts its own teleop_onboard and Chromium). Node 18's runner runs
+# test files one after the other anyway; --test-concurrency says so from Node 20 on.
+execute_process(COMMAND ${NODE} --version OUTPUT_VARIABLE node_version OUTPUT_STRIP_TRAILING_WHITESPACE)
+string(REGEX REPLACE "^v([0-9]+).*" "\\1" node_major "${node_version}")
+set(one_file_at_a_time "")
+if(node_major GREATER_EQUAL 20)
+  set(one_file_at_a_time --test-concurrency=1)
+endif()
 add_test(NAME OperatorPage.Browser
-         COMMAND ${NODE} --test --test-concurrency=1 ${operator_dir}/test/browser/
+         COMMAND ${NODE} --test ${one_file_at_a_time} ${operator_dir}/test/browser/
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(OperatorPage.Browser PROPERTIES
   TIMEOUT 240
