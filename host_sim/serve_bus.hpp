@@ -39,8 +39,10 @@ class ServeBus {
   /// the served robot stamps its states on this grid, so the core's answer names the stamp
   /// exactly.
   virtual std::uint64_t stamp_resolution_ns() const { return 1; }
-  /// Publishes `png` as the robot's camera picture, stamped `stamp_ns`; false when this
-  /// robot's middleware has no camera topic here.
+  /// True when this robot's middleware has a camera topic here (publish_camera works).
+  virtual bool has_camera() const { return false; }
+  /// Publishes `png` as the robot's camera picture, stamped `stamp_ns`; false when it could
+  /// not be written (or there is no camera topic).
   virtual bool publish_camera(const std::string& /*png*/, std::uint64_t /*stamp_ns*/) {
     return false;
   }

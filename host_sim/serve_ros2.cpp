@@ -188,11 +188,9 @@ class Ros2ServeBus final : public ServeBus {
     return any;
   }
 
+  bool has_camera() const override { return true; }
   /// image_transport's compressed format: the picture's own bytes, "png" in `format`.
   bool publish_camera(const std::string& png, std::uint64_t stamp_ns) override {
-    if (png.empty()) {
-      return true;  // asked only whether there is a camera topic: there is
-    }
     sensor_msgs_msg_dds__CompressedImage_ m{};
     constexpr std::uint64_t kNsPerS = 1000000000U;
     m.header.stamp.sec = static_cast<std::int32_t>(stamp_ns / kNsPerS);

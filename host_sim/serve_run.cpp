@@ -212,7 +212,7 @@ int run_serve(const ServeOptions& o, std::ostream& out, std::ostream& err) {
   out << "host_sim: serving " << bus->describe() << " (" << (o.lockstep ? "sim" : "wall")
       << " clock, scene " << scene->name << ")\n"
       << std::flush;
-  if (o.camera_hz > 0.0 && !bus->publish_camera(std::string(), 0)) {
+  if (o.camera_hz > 0.0 && !bus->has_camera()) {
     err << "host_sim: --camera: --serve " << o.robot << " has no camera topic here\n";
     return 2;
   }

@@ -72,8 +72,9 @@ struct LinkCounters {
   std::uint32_t page_messages = 0;    ///< of the datagrams, WebSocket messages from the page
 };
 
-/// The robot's UDP link for a core of scalar S, authenticated by A. Not copyable (it owns a
-/// socket). Holds a reference to the authenticator given to open().
+/// The robot's operator link (UDP, and the page's WebSocket once attached) for a core of
+/// scalar S, authenticated by A. Not copyable (it owns a socket). Holds a reference to the
+/// authenticator given to open().
 template <class S, protocol::MessageAuthenticator A>
 class OperatorLink {
  public:

@@ -218,15 +218,18 @@ inline void read_pose(FieldReader& f, std::size_t at, io::TrackedPose<double>& p
   }
 }
 
-/// The operator-input vectors of `path`; `error` is set (and the result partial) on the
-/// first malformed line or block.
-inline std::vector<InputVector> load_input_vectors(const std::string& path, std::string& error) {
-  std::vector<InputVector> out;
+/// The vectors of `path`, one per block: the header fields and the key are read here, every
+/// other field by `read_field(name, reader, vector)`; `error` is set (and the result partial)
+/// on the first malformed line or block.
+template <class Vector, class ReadField>
+std::vector<Vector> load_vectors(const std::string& path, std::string& error,
+                                 ReadField&& read_field) {
+  std::vector<Vector> out;
   for (const Block& b : read_blocks(path, error)) {
     if (!error.empty()) {
       break;
     }
-    InputVector v;
+    Vector v;
     v.name = b.name;
     v.line = b.line;
     for (std::size_t i = 0; i < b.fields.size() && error.empty(); ++i) {
@@ -235,27 +238,8 @@ inline std::vector<InputVector> load_input_vectors(const std::string& path, std:
                     std::string(path).append(":").append(std::to_string(b.field_lines[i])));
       bool known = false;
       read_header_field(name, f, v.header, v.key, known);
-      if (known) {
-        continue;
-      }
-      if (name == "device") {
-        v.input.device = static_cast<io::InputDevice>(f.u64(0));
-      } else if (name == "estop") {
-        v.input.estop = f.flag(0);
-      } else if (name == "head") {
-        read_pose(f, 0, v.input.head);
-      } else if (name == "left" || name == "right") {
-        io::ControllerInput<double>& h = v.input.hands[name == "left" ? 0 : 1];
-        read_pose(f, 0, h.pose);
-        h.grip = f.real(8);
-        h.trigger = f.real(9);
-        h.pad = {f.real(10), f.real(11)};
-        h.menu = f.flag(12);
-        h.pad_pressed = f.flag(13);
-      } else if (name == "packet") {
-        v.packet = f.hex(0);
-      } else {
-        f.fail(std::string("unknown field ").append(name));
+      if (!known) {
+        read_field(name, f, v);
       }
     }
     out.push_back(v);
@@ -263,76 +247,84 @@ inline std::vector<InputVector> load_input_vectors(const std::string& path, std:
   return out;
 }
 
-/// The status vectors of `path`, as load_input_vectors.
+/// The operator-input vectors of `path` (load_vectors).
+inline std::vector<InputVector> load_input_vectors(const std::string& path, std::string& error) {
+  return load_vectors<InputVector>(
+      path, error, [](const std::string& name, FieldReader& f, InputVector& v) {
+        if (name == "device") {
+          v.input.device = static_cast<io::InputDevice>(f.u64(0));
+        } else if (name == "estop") {
+          v.input.estop = f.flag(0);
+        } else if (name == "head") {
+          read_pose(f, 0, v.input.head);
+        } else if (name == "left" || name == "right") {
+          io::ControllerInput<double>& h = v.input.hands[name == "left" ? 0 : 1];
+          read_pose(f, 0, h.pose);
+          h.grip = f.real(8);
+          h.trigger = f.real(9);
+          h.pad = {f.real(10), f.real(11)};
+          h.menu = f.flag(12);
+          h.pad_pressed = f.flag(13);
+        } else if (name == "packet") {
+          v.packet = f.hex(0);
+        } else {
+          f.fail(std::string("unknown field ").append(name));
+        }
+      });
+}
+
+/// The status vectors of `path` (load_vectors).
 inline std::vector<StatusVector> load_status_vectors(const std::string& path, std::string& error) {
-  std::vector<StatusVector> out;
-  for (const Block& b : read_blocks(path, error)) {
-    if (!error.empty()) {
-      break;
-    }
-    StatusVector v;
-    v.name = b.name;
-    v.line = b.line;
-    io::Status<double>& s = v.status;
-    for (std::size_t i = 0; i < b.fields.size() && error.empty(); ++i) {
-      const auto& [name, words] = b.fields[i];
-      FieldReader f(words, error,
-                    std::string(path).append(":").append(std::to_string(b.field_lines[i])));
-      bool known = false;
-      read_header_field(name, f, v.header, v.key, known);
-      if (known) {
-        continue;
-      }
-      if (name == "tick") {
-        s.tick = static_cast<std::uint32_t>(f.u64(0));
-      } else if (name == "left_arm" || name == "right_arm") {
-        io::ArmStatus<double>& a = s.arms[name == "left_arm" ? 0 : 1];
-        a.engaged = f.flag(0);
-        a.homing = f.flag(1);
-        a.gripper_closed = f.flag(2);
-        a.extension_warning = f.flag(3);
-        a.ik_status = static_cast<std::uint8_t>(f.u64(4));
-        a.extension_m = f.real(5);
-      } else if (name == "torso_lift_m") {
-        s.torso_lift_m = f.real(0);
-      } else if (name == "torso_fraction") {
-        s.torso_fraction = f.real(0);
-      } else if (name == "remaining_s") {
-        s.remaining_s = f.real(0);
-      } else if (name == "limits_hit") {
-        s.limits_hit = static_cast<std::uint32_t>(f.u64(0));
-      } else if (name == "input_flags") {
-        s.input_flags = static_cast<std::uint32_t>(f.u64(0));
-      } else if (name == "damping_active") {
-        s.damping_active = f.flag(0);
-      } else if (name == "has_time_limit") {
-        s.has_time_limit = f.flag(0);
-      } else if (name == "guard_active") {
-        s.guard_active = f.flag(0);
-      } else if (name == "proximity") {
-        s.minimap.proximity = static_cast<io::Proximity>(f.u64(0));
-      } else if (name == "estop") {
-        s.estop = static_cast<io::EstopState>(f.u64(0));
-      } else if (name == "min_distance_m") {
-        s.minimap.min_distance_m = f.real(0);
-      } else if (name == "points") {
-        if (f.size() % 2 != 0 || f.size() / 2 > io::kMiniMapPoints) {
-          f.fail("points: pairs, at most 72");
-          continue;
+  return load_vectors<StatusVector>(
+      path, error, [](const std::string& name, FieldReader& f, StatusVector& v) {
+        io::Status<double>& s = v.status;
+        if (name == "tick") {
+          s.tick = static_cast<std::uint32_t>(f.u64(0));
+        } else if (name == "left_arm" || name == "right_arm") {
+          io::ArmStatus<double>& a = s.arms[name == "left_arm" ? 0 : 1];
+          a.engaged = f.flag(0);
+          a.homing = f.flag(1);
+          a.gripper_closed = f.flag(2);
+          a.extension_warning = f.flag(3);
+          a.ik_status = static_cast<std::uint8_t>(f.u64(4));
+          a.extension_m = f.real(5);
+        } else if (name == "torso_lift_m") {
+          s.torso_lift_m = f.real(0);
+        } else if (name == "torso_fraction") {
+          s.torso_fraction = f.real(0);
+        } else if (name == "remaining_s") {
+          s.remaining_s = f.real(0);
+        } else if (name == "limits_hit") {
+          s.limits_hit = static_cast<std::uint32_t>(f.u64(0));
+        } else if (name == "input_flags") {
+          s.input_flags = static_cast<std::uint32_t>(f.u64(0));
+        } else if (name == "damping_active") {
+          s.damping_active = f.flag(0);
+        } else if (name == "has_time_limit") {
+          s.has_time_limit = f.flag(0);
+        } else if (name == "guard_active") {
+          s.guard_active = f.flag(0);
+        } else if (name == "proximity") {
+          s.minimap.proximity = static_cast<io::Proximity>(f.u64(0));
+        } else if (name == "estop") {
+          s.estop = static_cast<io::EstopState>(f.u64(0));
+        } else if (name == "min_distance_m") {
+          s.minimap.min_distance_m = f.real(0);
+        } else if (name == "points") {
+          if (f.size() % 2 != 0 || f.size() / 2 > io::kMiniMapPoints) {
+            f.fail("points: pairs, at most 72");
+            return;
+          }
+          s.minimap.count = static_cast<std::uint16_t>(f.size() / 2);
+          for (std::size_t k = 0; k < s.minimap.count; ++k) {
+            s.minimap.points_m[k] = {f.real(2 * k), f.real(2 * k + 1)};
+          }
+        } else if (name == "packet") {
+          v.packet = f.hex(0);
+        } else {
+          f.fail(std::string("unknown field ").append(name));
         }
-        s.minimap.count = static_cast<std::uint16_t>(f.size() / 2);
-        for (std::size_t k = 0; k < s.minimap.count; ++k) {
-          s.minimap.points_m[k] = {f.real(2 * k), f.real(2 * k + 1)};
-        }
-      } else if (name == "packet") {
-        v.packet = f.hex(0);
-      } else {
-        f.fail(std::string("unknown field ").append(name));
-      }
-    }
-    out.push_back(v);
-  }
-  return out;
+      });
 }
 
 }  // namespace teleop::protocol::testing

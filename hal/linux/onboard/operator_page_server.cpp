@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "firmware/protocol/byte_codec.hpp"
 #include "firmware/protocol/guard_verdict.hpp"
+#include "firmware/protocol/packet.hpp"
 #include "hal/linux/camera_frame.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 
@@ -364,9 +364,9 @@ class PageServer final : public OperatorPageServer {
     if (lws_is_first_fragment(wsi) != 0) {
       c.rx_size = 0;
     }
-    const std::size_t room = c.rx.size() - std::min<std::size_t>(c.rx_size, c.rx.size());
-    std::memcpy(c.rx.data() + std::min<std::size_t>(c.rx_size, c.rx.size()), data,
-                std::min(len, room));
+    // Bytes past the slot are counted, not kept.
+    const std::size_t at = std::min<std::size_t>(c.rx_size, c.rx.size());
+    std::memcpy(c.rx.data() + at, data, std::min(len, c.rx.size() - at));
     c.rx_size += static_cast<std::uint32_t>(std::min<std::size_t>(len, UINT32_MAX - c.rx_size));
     if (lws_is_final_fragment(wsi) == 0 || lws_remaining_packet_payload(wsi) != 0) {
       return;
@@ -412,8 +412,9 @@ class PageServer final : public OperatorPageServer {
       statuses_.fetch_add(1);
       // What the page is bound to, for the camera pictures: the robot nonce and the operator
       // session of the newest status.
-      bound_nonce_ = protocol::get_u64(m->view(), 8);
-      bound_session_ = protocol::get_u64(m->view(), 32);
+      const protocol::Header h = protocol::get_header(m->view());
+      bound_nonce_ = h.session_id;
+      bound_session_ = h.peer;
       bound_connection_ = c.id;
       if (!port_.outbound.empty()) {
         lws_callback_on_writable(wsi);

@@ -16,11 +16,13 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "firmware/profiles/profiles.hpp"
 #include "hal/linux/onboard/bus_factory.hpp"
 #include "host_sim/serve_factory.hpp"
+#include "tests/bench/round_trip_counters.hpp"
 
 namespace {
 
@@ -132,14 +134,7 @@ void BM_DdsRoundTrip(benchmark::State& state) {
   ::close(fds[1]);  // the served robot's process ends
   int status = 0;
   ::waitpid(child, &status, 0);
-  std::sort(us.begin(), us.end());
-  const auto q = [&](double p) {
-    return us.empty() ? 0.0 : us[static_cast<std::size_t>(p * static_cast<double>(us.size() - 1))];
-  };
-  state.counters["p50_us"] = q(0.50);
-  state.counters["p99_us"] = q(0.99);
-  state.counters["max_us"] = us.empty() ? 0.0 : us.back();
-  state.counters["unanswered"] = static_cast<double>(lost);
+  bench::report_round_trips(state, std::move(us), lost);
 }
 BENCHMARK(BM_DdsRoundTrip)
     ->Arg(0)

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "firmware/protocol/operator_sender.hpp"
@@ -24,6 +25,7 @@
 #include "hal/linux/onboard/operator_page_server.hpp"
 #include "hal/linux/operator_link.hpp"
 #include "hal/linux/sodium_hmac.hpp"
+#include "tests/bench/round_trip_counters.hpp"
 #include "tests/onboard/page_client_rig.hpp"
 
 namespace {
@@ -150,14 +152,7 @@ void BM_PageRoundTrip(benchmark::State& state) {
   stop.store(true);
   tick.join();
   std::filesystem::remove_all(dir);
-  std::sort(us.begin(), us.end());
-  const auto q = [&](double p) {
-    return us.empty() ? 0.0 : us[static_cast<std::size_t>(p * static_cast<double>(us.size() - 1))];
-  };
-  state.counters["p50_us"] = q(0.50);
-  state.counters["p99_us"] = q(0.99);
-  state.counters["max_us"] = us.empty() ? 0.0 : us.back();
-  state.counters["unanswered"] = static_cast<double>(lost);
+  bench::report_round_trips(state, std::move(us), lost);
 }
 BENCHMARK(BM_PageRoundTrip)->Iterations(3000)->UseRealTime()->Unit(benchmark::kMicrosecond);
 

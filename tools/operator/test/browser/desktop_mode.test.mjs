@@ -2,37 +2,26 @@
 // moves the left arm and closes its gripper, a scripted standard-mapping gamepad's left stick
 // drives the base, and a second page is refused while this one is live.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { PATIENT_LINK_PARAMS, SKIP, freshInputs, jointChange, launchBrowser, linkLine,
-         openPage, pageState, screenshotDir, startRobot, waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, freshInputs, jointChange, linkLine, openPage, pageState,
+         robotAndBrowser, screenshotDir, waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
 let page = null;
 // Robot ticks of the statuses the page had accepted: before an action (a lower bound of the
 // tick it reached the robot) or when its effect was seen (an upper bound of its effect).
 const marks = {};
 
-before(async () => {
-  if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 90, params: PATIENT_LINK_PARAMS });
-  // The page's 960 x 540 panel and its controls, whole.
-  chrome = await launchBrowser({ width: 1100, height: 900 });
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+// The page's 960 x 540 panel and its controls, whole.
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 90, params: PATIENT_LINK_PARAMS }, { width: 1100, height: 900 });
 
 const tick = async () => (await pageState(page)).status.tick;
 const stick = (axes) => page.evaluate((a) => globalThis.testGamepad.set({ axes: a }), axes);
 
 test('without a headset the page runs in desktop mode', opts, async () => {
-  page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, gamepad: true });
+  page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex, gamepad: true });
   const s = await waitState(page, (st) => st.status !== null && st.xrModes.length === 0 &&
                                           st.input !== null);
   assert.equal(s.mode, 'desktop');
@@ -66,27 +55,27 @@ test('R engages the left arm, W moves it forward', opts, async () => {
 
 test('F closes the left gripper while held', opts, async () => {
   marks.trigger = await tick();
-  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const before = await rig.robot.waitForRows('a log row', (rows) => rows.length > 0);
   const openM = before[before.length - 1].left_gripper;
   await page.keyboard.down('KeyF');
   const s = await waitState(page, (st) => st.status.arms[0].gripperClosed);
   marks.closed = s.status.tick;
   assert.equal(s.input.hands[0].trigger, 1);
   // Held until the fingers have closed past half their opening, however slow the machine.
-  await robot.waitForRows('the left gripper closing', (rows) =>
+  await rig.robot.waitForRows('the left gripper closing', (rows) =>
     rows.some((r) => r.tick >= marks.closed && r.left_gripper < 0.5 * openM));
 });
 
 test('the gamepad\'s left stick drives the base', opts, async () => {
   marks.drive = await tick();
-  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const before = await rig.robot.waitForRows('a log row', (rows) => rows.length > 0);
   const x0 = before[before.length - 1].base_x;
   await stick([0, -1, 0, 0]);  // up: the Gamepad API's y points down
   await waitState(page, (st) => st.input.hands[0].pad[1] === 1);
-  await robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
+  await rig.robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
   // Held until the base has gone 5 cm, however slow the machine: the log's check below then
   // does not depend on how long the stick was held.
-  await robot.waitForRows('the base moving', (r) => r.some((x) => x.base_x > x0 + 0.06));
+  await rig.robot.waitForRows('the base moving', (r) => r.some((x) => x.base_x > x0 + 0.06));
   const gui = await page.evaluate(() => globalThis.teleopPage.gui());
   assert.equal(gui.arms[0].state, 'ACTIVE');
   await page.waitForFunction(() => globalThis.teleopPage.gui().link.text === 'LINK OK',
@@ -94,7 +83,7 @@ test('the gamepad\'s left stick drives the base', opts, async () => {
   // The page down to the key table's summary line.
   const height = await page.$eval('#keys', (e) => Math.ceil(e.getBoundingClientRect().bottom) + 12);
   const width = await page.evaluate(() => document.documentElement.clientWidth);
-  await page.screenshot({ path: path.join(screenshotDir(robot.dir), 'operator_desktop.png'),
+  await page.screenshot({ path: path.join(screenshotDir(rig.robot.dir), 'operator_desktop.png'),
                           clip: { x: 0, y: 0, width, height } });
   await stick([0, 0, 0, 0]);
   await page.keyboard.up('KeyF');
@@ -103,7 +92,7 @@ test('the gamepad\'s left stick drives the base', opts, async () => {
 });
 
 test('a second page is refused while the first is live', opts, async () => {
-  const second = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex });
+  const second = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex });
   const s = await waitState(second, (st) => st.link.state === 'refused');
   assert.equal(s.link.closeCode, 4001);
   assert.equal(s.link.closeReason, 'another operator is connected');
@@ -124,7 +113,7 @@ test('a second page is refused while the first is live', opts, async () => {
 test('the robot\'s log shows the arm engaged and moved, the gripper closed, the base driven', opts, async () => {
   await page.close();
   page = null;
-  const run = await robot.stop();
+  const run = await rig.robot.stop();
   assert.equal(run.code, 0, run.stderr);
   const log = run.log;
   const at = (t) => log.find((r) => r.tick >= t);

@@ -15,6 +15,7 @@
 // with a bound; nothing asserts on the wall clock.
 
 import assert from 'node:assert/strict';
+import { after, before } from 'node:test';
 import { spawn, execFileSync } from 'node:child_process';
 import { randomBytes } from 'node:crypto';
 import { closeSync, existsSync, fstatSync, mkdirSync, mkdtempSync, openSync, readFileSync,
@@ -183,6 +184,25 @@ export async function startRobot({ scene, seconds, params = [] }) {
     },
   };
   return robot;
+}
+
+/**
+ * One robot and one browser for all the tests of a file: registers the file's before() and
+ * after() hooks (nothing is started when the suite is skipped) and returns {robot, chrome},
+ * filled in by before().
+ */
+export function robotAndBrowser(robotOptions, browserOptions = {}) {
+  const rig = { robot: null, chrome: null };
+  before(async () => {
+    if (SKIP) return;
+    rig.robot = await startRobot(robotOptions);
+    rig.chrome = await launchBrowser(browserOptions);
+  });
+  after(async () => {
+    await rig.chrome?.close();
+    await rig.robot?.dispose();
+  });
+  return rig;
 }
 
 /** Resolves to fn()'s first non-null value, tried every 25 ms for at most timeoutMs. */

@@ -3,32 +3,20 @@
 // and saved as operator_headset.png (docs/operator_headset.png is one such capture), and
 // its pixels show the arm's state, the torso gauge and the mini-map.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { PATIENT_LINK_PARAMS, SKIP, enterVr, grabXrLayer, launchBrowser, openPage,
-         pageState, screenshotDir, startRobot, waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, enterVr, grabXrLayer, openPage, pageState, robotAndBrowser,
+         screenshotDir, waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
-
-before(async () => {
-  if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS });
   // A larger layer and a 60 degree field of view (iwer's default is 90) put the panel's
   // 960 x 540 pixels on about as many of the layer's.
-  chrome = await launchBrowser({ width: 1280, height: 800 });
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS }, { width: 1280, height: 800 });
 
 test('the headset panel shows the arm, the torso gauge and the mini-map', opts, async () => {
-  const page = await openPage(chrome.browser, robot.url, {
-    keyHex: robot.keyHex, headset: 'metaQuest3', headsetOptions: { fovy: Math.PI / 3 } });
+  const page = await openPage(rig.chrome.browser, rig.robot.url, {
+    keyHex: rig.robot.keyHex, headset: 'metaQuest3', headsetOptions: { fovy: Math.PI / 3 } });
   await enterVr(page);
   const press = (button, v) => page.evaluate(
     `globalThis.testHeadset.device.controllers.right.updateButtonValue(${JSON.stringify(button)}, ${v})`);
@@ -45,7 +33,7 @@ test('the headset panel shows the arm, the torso gauge and the mini-map', opts, 
   assert.ok(gui.minimap.points.length > 10);
   assert.deepEqual(gui.warnings, []);
 
-  const file = path.join(screenshotDir(robot.dir), 'operator_headset.png');
+  const file = path.join(screenshotDir(rig.robot.dir), 'operator_headset.png');
   // The status must be fresh at the capture: the page's main thread is slow here (software
   // WebGL), and it refuses statuses it reads 100 ms late as the robot's OperatorSender would.
   const shot = await grabXrLayer(page, file, {

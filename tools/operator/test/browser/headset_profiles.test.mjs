@@ -3,32 +3,21 @@
 // fallback row, device 1, with the registry's layout for its buttons) and a Quest 2 (Touch
 // v3, "oculus-touch-v3": the Quest row). One robot, one page after the other.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { PATIENT_LINK_PARAMS, SKIP, enterVr, launchBrowser, openPage, pageState,
-         startRobot, waitState } from './harness.mjs';
+import { PATIENT_LINK_PARAMS, SKIP, enterVr, openPage, pageState, robotAndBrowser,
+         waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
 const marks = {};
 
-before(async () => {
-  if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS });
-  chrome = await launchBrowser();
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 60, params: PATIENT_LINK_PARAMS });
 
 const button = (page, hand, id, v) => page.evaluate(
   `globalThis.testHeadset.device.controllers[${JSON.stringify(hand)}].updateButtonValue(${JSON.stringify(id)}, ${v})`);
 
 test('a Quest Pro maps to the fallback row and engages the right arm', opts, async () => {
-  const page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, headset: 'metaQuestPro' });
+  const page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex, headset: 'metaQuestPro' });
   let s = await enterVr(page);
   assert.deepEqual(s.controllers.map((c) => [c.handedness, c.kind, c.device, c.profiles[0]]),
                    [['left', 'generic', 1, 'meta-quest-touch-pro'],
@@ -41,7 +30,7 @@ test('a Quest Pro maps to the fallback row and engages the right arm', opts, asy
   assert.equal(s.input.hands[1].grip, 1);
   await button(page, 'right', 'squeeze', 0);
   marks.proTrigger = (await pageState(page)).status.tick;
-  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const before = await rig.robot.waitForRows('a log row', (rows) => rows.length > 0);
   const openM = before[before.length - 1].right_gripper;
   await button(page, 'right', 'trigger', 1);
   s = await waitState(page, (st) => st.status.arms[1].gripperClosed);
@@ -49,14 +38,14 @@ test('a Quest Pro maps to the fallback row and engages the right arm', opts, asy
   assert.equal(s.status.arms[1].engaged, true);
   // The fingers close past half their opening before this page goes, however slow the
   // machine: the log's check below then does not depend on it.
-  await robot.waitForRows('the right gripper closing', (rows) =>
+  await rig.robot.waitForRows('the right gripper closing', (rows) =>
     rows.some((r) => r.tick >= marks.proClosed && r.right_gripper < 0.5 * openM));
   assert.deepEqual(page.problems, []);
   await page.close();
 });
 
 test('a Quest 2 maps to the Quest row and engages the left arm', opts, async () => {
-  const page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, headset: 'metaQuest2' });
+  const page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex, headset: 'metaQuest2' });
   let s = await enterVr(page);
   assert.deepEqual(s.controllers.map((c) => [c.handedness, c.kind, c.device, c.profiles[0]]),
                    [['left', 'quest', 1, 'oculus-touch-v3'], ['right', 'quest', 1, 'oculus-touch-v3']]);
@@ -69,7 +58,7 @@ test('a Quest 2 maps to the Quest row and engages the left arm', opts, async () 
 });
 
 test('the robot\'s log shows both engagements', opts, async () => {
-  const run = await robot.stop();
+  const run = await rig.robot.stop();
   assert.equal(run.code, 0, run.stderr);
   const log = run.log;
   const at = (tick) => log.find((r) => r.tick >= tick);

@@ -5,39 +5,27 @@
 // (log.csv) is the evidence of what the robot did; the statuses the page accepted give the
 // robot ticks at which each step was seen.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { PATIENT_LINK_PARAMS, SKIP, assertStopAfterLastPacket, enterVr, freshInputs, jointChange,
-         launchBrowser, openPage, pageState, startRobot, timeoutTicks,
-         waitState } from './harness.mjs';
+         openPage, pageState, robotAndBrowser, timeoutTicks, waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
 let page = null;
 // Robot ticks of the statuses the page had accepted: before an action (a lower bound of the
 // tick it reached the robot) or when its effect was seen (an upper bound of its effect).
 const marks = {};
 let run = null;    // what teleop_onboard left when stopped
 
-before(async () => {
-  if (SKIP) return;
-  // base_arm: the base and both arms free, the room clear ahead of the robot.
-  robot = await startRobot({ scene: 'base_arm', seconds: 90, params: PATIENT_LINK_PARAMS });
-  chrome = await launchBrowser();
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+// base_arm: the base and both arms free, the room clear ahead of the robot.
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 90, params: PATIENT_LINK_PARAMS });
 
 /** Runs fn in the page with iwer's controller of `hand`. */
 const controller = (hand, fn, arg = null) => page.evaluate(
   `(${fn.toString()})(globalThis.testHeadset.device.controllers[${JSON.stringify(hand)}], ${JSON.stringify(arg)})`);
 
 test('the page offers immersive-vr on a Quest 3 and starts it from Enter VR', opts, async () => {
-  page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, headset: 'metaQuest3' });
+  page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex, headset: 'metaQuest3' });
   const offered = await waitState(page, (s) => s.xrModes.length > 0);
   assert.ok(offered.xrModes.includes('immersive-vr'));
   assert.equal(offered.mode, 'desktop');
@@ -82,7 +70,7 @@ test('the right grip engages the right arm and the controller moves it', opts, a
 
 test('the right trigger closes the right gripper', opts, async () => {
   marks.trigger = (await pageState(page)).status.tick;
-  const before = await robot.waitForRows('a log row', (rows) => rows.length > 0);
+  const before = await rig.robot.waitForRows('a log row', (rows) => rows.length > 0);
   const openM = before[before.length - 1].right_gripper;
   await controller('right', (c) => c.updateButtonValue('trigger', 1));
   const s = await waitState(page, (st) => st.status.arms[1].gripperClosed);
@@ -91,7 +79,7 @@ test('the right trigger closes the right gripper', opts, async () => {
   assert.equal(s.status.arms[1].engaged, true);
   // The fingers close past half their opening before the test goes on, however slow the
   // machine: the log's check below then does not depend on how long the run lasts.
-  await robot.waitForRows('the right gripper closing', (rows) =>
+  await rig.robot.waitForRows('the right gripper closing', (rows) =>
     rows.some((r) => r.tick >= marks.gripper && r.right_gripper < 0.5 * openM));
 });
 
@@ -100,10 +88,10 @@ test('the left thumbstick drives the base', opts, async () => {
   await controller('left', (c) => c.updateAxes('thumbstick', 0, -1));  // the Gamepad API's y is down
   await waitState(page, (st) => st.input.hands[0].pad[1] === 1);
   // The robot's command ramps up to its cap: wait for it in the robot's own log.
-  const rows = await robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
+  const rows = await rig.robot.waitForRows('the base command', (r) => r.some((x) => x.base_vx > 0.1));
   assert.ok(rows.at(-1).base_x > 0);
   // Held until the base has gone 5 cm, however slow the machine (the log's check below).
-  await robot.waitForRows('the base moving', (r) =>
+  await rig.robot.waitForRows('the base moving', (r) =>
     r.some((x) => x.tick >= marks.drive && x.base_x > rows.at(-1).base_x + 0.06));
 });
 
@@ -114,8 +102,8 @@ test('closing the page stops the base within the link timeout', opts, async () =
   page = null;
   // Robot time, not wall time: wait until the log is well past the timeout.
   const limit = 500;  // PATIENT_LINK_PARAMS: 1 s at 500 Hz (checked below)
-  await robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 2 * limit);
-  run = await robot.stop();
+  await rig.robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 2 * limit);
+  run = await rig.robot.stop();
   assert.equal(run.code, 0, run.stderr);
   assert.equal(timeoutTicks(run.measures), limit);
   assertStopAfterLastPacket(run.log, lastSeen, limit);

@@ -4,38 +4,26 @@
 // no later than 51 ticks after the last packet it received, on the tick the core reports
 // the input lost.
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { SKIP, assertStopAfterLastPacket, launchBrowser, openPage, pageState, startRobot,
-         timeoutTicks, waitState } from './harness.mjs';
+import { SKIP, assertStopAfterLastPacket, openPage, pageState, robotAndBrowser, timeoutTicks,
+         waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
-
-before(async () => {
-  if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60 });
-  chrome = await launchBrowser();
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 60 });
 
 test('closing the page stops the base within the default link timeout', opts, async () => {
-  const page = await openPage(chrome.browser, robot.url, { keyHex: robot.keyHex, gamepad: true });
+  const page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: rig.robot.keyHex, gamepad: true });
   await waitState(page, (s) => s.status !== null && s.mode === 'desktop');
   await page.evaluate(() => globalThis.testGamepad.set({ axes: [0, -1, 0, 0] }));
   await waitState(page, (s) => s.input.hands[0].pad[1] === 1);
   // Driven now, by the robot's log: then the page goes.
-  await robot.waitForRows('the base command', (r) => r.at(-1).base_vx > 0.1);
+  await rig.robot.waitForRows('the base command', (r) => r.at(-1).base_vx > 0.1);
   const lastSeen = (await pageState(page)).status.tick;
   assert.deepEqual(page.problems, []);
   await page.close();
-  await robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 250);
-  const run = await robot.stop();
+  await rig.robot.waitForRows('the log past the closed page', (r) => r.at(-1).tick > lastSeen + 250);
+  const run = await rig.robot.stop();
   assert.equal(run.code, 0, run.stderr);
   assert.equal(run.measures.params.input_timeout_s, 0.1);  // the core's default
   const limit = timeoutTicks(run.measures);

@@ -1,30 +1,18 @@
 // A page with a key the robot does not have: the robot counts every packet as a bad tag and
 // accepts none, and the page says so on its link line (from the robot's own report).
 
-import { after, before, test } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { SKIP, launchBrowser, linkLine, openPage, otherKeyHex, pageState, startRobot,
+import { SKIP, linkLine, openPage, otherKeyHex, pageState, robotAndBrowser,
          waitState } from './harness.mjs';
 
 const opts = { skip: SKIP };
-let robot = null;
-let chrome = null;
-
-before(async () => {
-  if (SKIP) return;
-  robot = await startRobot({ scene: 'base_arm', seconds: 60 });
-  chrome = await launchBrowser();
-});
-
-after(async () => {
-  await chrome?.close();
-  await robot?.dispose();
-});
+const rig = robotAndBrowser({ scene: 'base_arm', seconds: 60 });
 
 test('the robot rejects a wrong key and the page says so', opts, async () => {
-  const wrong = otherKeyHex(robot.keyHex);
-  assert.notEqual(wrong, robot.keyHex);
-  const page = await openPage(chrome.browser, robot.url, { keyHex: wrong });
+  const wrong = otherKeyHex(rig.robot.keyHex);
+  assert.notEqual(wrong, rig.robot.keyHex);
+  const page = await openPage(rig.chrome.browser, rig.robot.url, { keyHex: wrong });
   // The robot's report: {"type":"link","rejected":N,"verdict":"bad_tag"}.
   const s = await waitState(page, (st) => st.link.rejected !== null && st.link.rejected.count > 0);
   assert.equal(s.key, 'loaded');
@@ -45,7 +33,7 @@ test('the robot rejects a wrong key and the page says so', opts, async () => {
   assert.deepEqual(page.problems, []);
   await page.close();
 
-  const run = await robot.stop();
+  const run = await rig.robot.stop();
   assert.equal(run.code, 0, run.stderr);
   assert.ok(run.measures.link.bad_tag > 0, JSON.stringify(run.measures.link));
   assert.equal(run.measures.link.accepted, 0);
