@@ -50,4 +50,6 @@ if(TELEOP_BUILD_HOST_SIM)
 
   add_executable(host_sim main.cpp)
   target_link_libraries(host_sim PRIVATE teleop_host_sim)
+
+  add_subdirectory(study)
 endif()

@@ -23,7 +23,7 @@ function(teleop_add_test name)
 endfunction()
 
 # Each area owns its own folder and CMakeLists.txt.
-set(teleop_test_areas math kinematics fixed_point control measures protocol hal host_sim onboard dds targets layers)
+set(teleop_test_areas math kinematics fixed_point control measures protocol hal host_sim study onboard dds targets layers)
 if(CMAKE_CROSSCOMPILING)
   # Cross builds test the firmware, the Linux link and the onboard program (with the
   # simulated robot: Box2D and libsodium from Debian's arm64 packages), and the target trace.
