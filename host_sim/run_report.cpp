@@ -109,11 +109,11 @@ std::string summary_text(const Simulation& sim, const RunInfo& info) {
       "%d, failed releases %d)\n"
       "  active         head %.1f s, torso %.1f s, left arm %.1f s, right arm %.1f s, "
       "base %.1f s\n"
-      "  coordinated    %.1f s (%.0f%%): head-arm %.1f, head-base %.1f, torso-arm "
-      "%.1f, base-arm %.1f s\n"
-      "  discontinued   %.1f s (%.0f%%)\n"
+      "  coordinated    %.1f s (%.0f%%, the mean of head-arm %.1f, torso-arm %.1f, base-arm "
+      "%.1f s); head-base %.1f s; in any pair %.1f s\n"
+      "  discontinued   %.1f s (%.0f%%) in %u pauses\n"
       "  input speed    mean %.3f m/s, max %.3f m/s\n"
-      "  near obstacle  %.1f s; arm length limit %.1f s; head pan limit %.1f s\n",
+      "  near obstacle  %.1f s; arm length limit %.1f s (%u times); head pan limit %.1f s\n",
       info.scene.c_str(), info.op.c_str(), info.profile.c_str(), info.seed,
       sim.success() ? "yes" : "no", sim.task_time_s(),
       sim.scene().time_limit_s > 0.0 && sim.success()
@@ -122,9 +122,11 @@ std::string summary_text(const Simulation& sim, const RunInfo& info) {
           : "",
       e.total(), e.collisions, e.knocked_over, e.spills, e.failed_grasps, e.failed_releases,
       m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s, m.base_active_s,
-      m.coordinated_s, 100.0 * m.coordinated_s / run, m.head_arm_s, m.head_base_s, m.torso_arm_s,
-      m.base_arm_s, m.discontinuation_s, 100.0 * m.discontinuation_s / run, m.input_speed_mean_mps,
-      m.input_speed_max_mps, m.near_obstacle_s, m.arm_length_limit_s, m.head_pan_limit_s);
+      m.coordinated_s, 100.0 * m.coordinated_s / run, m.head_arm_s, m.torso_arm_s, m.base_arm_s,
+      m.head_base_s, m.coordinated_any_pair_s, m.discontinuation_s,
+      100.0 * m.discontinuation_s / run, m.discontinuation_episodes, m.input_speed_mean_mps,
+      m.input_speed_max_mps, m.near_obstacle_s, m.arm_length_limit_s, m.arm_length_limit_episodes,
+      m.head_pan_limit_s);
   return buf;
 }
 

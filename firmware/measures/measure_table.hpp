@@ -33,9 +33,12 @@ struct Measures {
   double torso_arm_s = 0.0;    ///< torso and (left or right arm)
   double base_arm_s = 0.0;     ///< base and (left or right arm)
   double bimanual_s = 0.0;     ///< left and right arm
-  double coordinated_s = 0.0;  ///< any of the four paper pairs (head-arm ... base-arm)
+  /// The paper's coordinated control: the mean of head-arm, torso-arm and base-arm.
+  double coordinated_s = 0.0;
+  double coordinated_any_pair_s = 0.0;  ///< in at least one of the four pairs above
 
-  // Control discontinuation: ticks with no component active.
+  // Control discontinuation: ticks with no component active, at a person's time scale
+  // (MeasuresParams::min_pause_s).
   double discontinuation_s = 0.0;
   std::uint32_t discontinuation_episodes = 0;  ///< maximal runs of such ticks
   double discontinuation_longest_s = 0.0;      ///< longest such run [s]
@@ -48,13 +51,19 @@ struct Measures {
   // Obstacle proximity: min_obstacle_m below the near distance (0.1 m).
   std::uint32_t near_obstacle_ticks = 0;
   double near_obstacle_s = 0.0;
-  std::uint32_t near_obstacle_episodes = 0;  ///< maximal runs of near ticks
+  std::uint32_t near_obstacle_episodes = 0;  ///< runs of near ticks, gaps < min_pause_s joined
 
   // Limits [s] (io::LimitFlag bits).
   double left_arm_length_limit_s = 0.0;   ///< kLimitLeftArmExtension
   double right_arm_length_limit_s = 0.0;  ///< kLimitRightArmExtension
   double arm_length_limit_s = 0.0;        ///< either arm
+  // How often [count]: raises, a raise within min_pause_s of the last continuing it.
+  std::uint32_t left_arm_length_limit_episodes = 0;
+  std::uint32_t right_arm_length_limit_episodes = 0;
+  std::uint32_t arm_length_limit_episodes = 0;  ///< either arm
+  double arm_length_limit_per_min = 0.0;        ///< arm_length_limit_episodes per minute of run
   double head_pan_limit_s = 0.0;          ///< kLimitHeadPan
+  std::uint32_t head_pan_limit_episodes = 0;  ///< how often, as the arm-length episodes
   double head_tilt_limit_s = 0.0;         ///< kLimitHeadTilt
 
   double damping_s = 0.0;     ///< base speed scaled by alpha
@@ -70,7 +79,7 @@ enum class MeasureKind : std::uint8_t {
 /// One figure: its name in reports (snake_case, unit suffix), its unit, and its field.
 struct MeasureField {
   std::string_view name;
-  std::string_view unit;  ///< "s", "m/s", "ticks" or "count"
+  std::string_view unit;  ///< "s", "m/s", "ticks", "count" or "1/min"
   MeasureKind kind = MeasureKind::kReal;
   double Measures::*real = nullptr;          ///< set when kind == kReal
   std::uint32_t Measures::*count = nullptr;  ///< set when kind == kCount
@@ -109,6 +118,7 @@ inline constexpr std::array kMeasureFields{
     detail::real("base_arm_s", "s", &Measures::base_arm_s),
     detail::real("bimanual_s", "s", &Measures::bimanual_s),
     detail::real("coordinated_s", "s", &Measures::coordinated_s),
+    detail::real("coordinated_any_pair_s", "s", &Measures::coordinated_any_pair_s),
     detail::real("discontinuation_s", "s", &Measures::discontinuation_s),
     detail::count("discontinuation_episodes", "count", &Measures::discontinuation_episodes),
     detail::real("discontinuation_longest_s", "s", &Measures::discontinuation_longest_s),
@@ -121,7 +131,14 @@ inline constexpr std::array kMeasureFields{
     detail::real("left_arm_length_limit_s", "s", &Measures::left_arm_length_limit_s),
     detail::real("right_arm_length_limit_s", "s", &Measures::right_arm_length_limit_s),
     detail::real("arm_length_limit_s", "s", &Measures::arm_length_limit_s),
+    detail::count("left_arm_length_limit_episodes", "count",
+                  &Measures::left_arm_length_limit_episodes),
+    detail::count("right_arm_length_limit_episodes", "count",
+                  &Measures::right_arm_length_limit_episodes),
+    detail::count("arm_length_limit_episodes", "count", &Measures::arm_length_limit_episodes),
+    detail::real("arm_length_limit_per_min", "1/min", &Measures::arm_length_limit_per_min),
     detail::real("head_pan_limit_s", "s", &Measures::head_pan_limit_s),
+    detail::count("head_pan_limit_episodes", "count", &Measures::head_pan_limit_episodes),
     detail::real("head_tilt_limit_s", "s", &Measures::head_tilt_limit_s),
     detail::real("damping_s", "s", &Measures::damping_s),
     detail::real("input_lost_s", "s", &Measures::input_lost_s),

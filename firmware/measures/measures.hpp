@@ -10,6 +10,7 @@
 #include "firmware/io/tick_record.hpp"
 #include "firmware/math/scalar.hpp"
 #include "firmware/measures/measure_table.hpp"
+#include "firmware/measures/pause_bridge.hpp"
 
 namespace teleop::measures {
 
@@ -17,7 +18,26 @@ namespace teleop::measures {
 struct MeasuresParams {
   /// A tick is near an obstacle when min_obstacle_m is below this [m] (the paper's 0.1 m).
   double near_obstacle_m = 0.1;
+  /// The shortest pause that is a person's pause [s]: a component inactive for less than
+  /// this between two of its active ticks stays active, and flags raised again within it
+  /// continue their episode (docs/measures.md). 0: tick by tick.
+  double min_pause_s = 0.25;
 };
+
+/// The pause bridge's delay capacity [ticks]: min_pause_s up to 1 s at 500 Hz.
+inline constexpr std::size_t kMaxPauseTicks = 512;
+
+/// The longest gap [ticks] shorter than `min_pause_s` at `period_s`, within the capacity.
+constexpr std::size_t pause_gap_ticks(double min_pause_s, double period_s) noexcept {
+  if (!(min_pause_s > 0.0) || !(period_s > 0.0)) {
+    return 0;
+  }
+  std::size_t g = 0;
+  while (g < kMaxPauseTicks && static_cast<double>(g + 1) * period_s < min_pause_s) {
+    ++g;
+  }
+  return g;
+}
 
 /// Accumulates Measures from tick records. Feed every tick, in order, with add(); read the
 /// figures at any time with result(). Records are counted, not their tick indices, so a
@@ -27,22 +47,83 @@ class MeasuresAccumulator {
  public:
   /// `period_s`: the fixed tick period [s] (> 0).
   explicit MeasuresAccumulator(S period_s, MeasuresParams params = {}) noexcept
-      : period_s_(math::to_double(period_s)),
-        near_m_(math::from_double<S>(params.near_obstacle_m)) {}
+      : MeasuresAccumulator(math::to_double(period_s), params, InDouble{}) {}
 
   /// Forgets every record.
-  void reset() noexcept {
-    const double period = period_s_;
-    const S near = near_m_;
-    *this = MeasuresAccumulator(S(0));
-    period_s_ = period;
-    near_m_ = near;
-  }
+  void reset() noexcept { *this = MeasuresAccumulator(period_s_, params_, InDouble{}); }
 
   /// Adds one tick.
   void add(const io::TickRecord<S>& r) noexcept {
     ++ticks_;
-    const std::uint32_t a = r.active;
+    bridge_.push(static_cast<std::uint8_t>(r.active & 0x1FU),
+                 [this](std::uint8_t bits) { add_activity(bits); });
+
+    const bool lost = (r.input_flags & io::kInputLost) != 0;
+    input_lost_ += count_if(lost);
+    if (!lost) {
+      for (std::size_t side = 0; side < 2; ++side) {
+        add_speed(r.hand_speed_mps[side], r.engaged[side]);
+      }
+    }
+
+    // A NaN distance or a negative one (no scan) compares false: not near.
+    const bool near = r.min_obstacle_m >= S(0) && r.min_obstacle_m < near_m_;
+    near_ += count_if(near);
+    near_episodes_.add(near);
+
+    const std::uint32_t l = r.limits_hit;
+    const bool left_ext = (l & io::kLimitLeftArmExtension) != 0;
+    const bool right_ext = (l & io::kLimitRightArmExtension) != 0;
+    const bool head_pan = (l & io::kLimitHeadPan) != 0;
+    left_ext_ += count_if(left_ext);
+    right_ext_ += count_if(right_ext);
+    any_ext_ += count_if(left_ext || right_ext);
+    left_ext_episodes_.add(left_ext);
+    right_ext_episodes_.add(right_ext);
+    any_ext_episodes_.add(left_ext || right_ext);
+    head_pan_ += count_if(head_pan);
+    head_pan_episodes_.add(head_pan);
+    head_tilt_ += count_if((l & io::kLimitHeadTilt) != 0);
+    damping_ += count_if(r.damping_active);
+  }
+
+  /// Every figure so far. Empty run: all zero.
+  /// The last min_pause_s of activity is still open to gap filling: result() releases it
+  /// from a copy, as if the run ended here, and leaves this accumulator running.
+  Measures result() const noexcept {
+    MeasuresAccumulator done = *this;
+    done.bridge_.flush([&done](std::uint8_t bits) { done.add_activity(bits); });
+    return done.figures();
+  }
+
+  /// The tick period [s] this accumulator converts ticks with.
+  double period_s() const noexcept { return period_s_; }
+
+  /// The longest gap [ticks] that activity bridges (min_pause_s at this period).
+  std::size_t pause_gap_ticks() const noexcept { return bridge_.max_gap_ticks(); }
+
+ private:
+  // The period as the double it is reported in (a Q16.16 one is already rounded).
+  struct InDouble {};
+  MeasuresAccumulator(double period_s, MeasuresParams params, InDouble /*tag*/) noexcept
+      : params_(params),
+        period_s_(period_s),
+        near_m_(math::from_double<S>(params.near_obstacle_m)),
+        bridge_(measures::pause_gap_ticks(params.min_pause_s, period_s)),
+        left_ext_episodes_(gap32()),
+        right_ext_episodes_(gap32()),
+        any_ext_episodes_(gap32()),
+        head_pan_episodes_(gap32()),
+        near_episodes_(gap32()) {}
+
+  static constexpr std::uint32_t count_if(bool b) noexcept { return b ? 1U : 0U; }
+
+  std::uint32_t gap32() const noexcept {
+    return static_cast<std::uint32_t>(measures::pause_gap_ticks(params_.min_pause_s, period_s_));
+  }
+
+  // One tick of person-scale activity, released by the bridge in tick order.
+  void add_activity(std::uint8_t a) noexcept {
     const bool head = (a & io::kActiveHead) != 0;
     const bool torso = (a & io::kActiveTorso) != 0;
     const bool left = (a & io::kActiveLeftArm) != 0;
@@ -68,7 +149,7 @@ class MeasuresAccumulator {
     torso_arm_ += count_if(torso_arm);
     base_arm_ += count_if(base_arm);
     bimanual_ += count_if(left && right);
-    coordinated_ += count_if(head_arm || head_base || torso_arm || base_arm);
+    any_pair_ += count_if(head_arm || head_base || torso_arm || base_arm);
 
     if (!any) {
       ++idle_;
@@ -80,38 +161,9 @@ class MeasuresAccumulator {
     } else {
       idle_run_ = 0;
     }
-
-    const bool lost = (r.input_flags & io::kInputLost) != 0;
-    input_lost_ += count_if(lost);
-    if (!lost) {
-      for (std::size_t side = 0; side < 2; ++side) {
-        add_speed(r.hand_speed_mps[side], r.engaged[side]);
-      }
-    }
-
-    // A NaN distance or a negative one (no scan) compares false: not near.
-    const bool near = r.min_obstacle_m >= S(0) && r.min_obstacle_m < near_m_;
-    if (near) {
-      ++near_;
-      if (!was_near_) {
-        ++near_episodes_;
-      }
-    }
-    was_near_ = near;
-
-    const std::uint32_t l = r.limits_hit;
-    const bool left_ext = (l & io::kLimitLeftArmExtension) != 0;
-    const bool right_ext = (l & io::kLimitRightArmExtension) != 0;
-    left_ext_ += count_if(left_ext);
-    right_ext_ += count_if(right_ext);
-    any_ext_ += count_if(left_ext || right_ext);
-    head_pan_ += count_if((l & io::kLimitHeadPan) != 0);
-    head_tilt_ += count_if((l & io::kLimitHeadTilt) != 0);
-    damping_ += count_if(r.damping_active);
   }
 
-  /// Every figure so far. Empty run: all zero.
-  Measures result() const noexcept {
+  Measures figures() const noexcept {
     Measures m;
     m.ticks = ticks_;
     m.run_s = seconds(ticks_);
@@ -127,7 +179,9 @@ class MeasuresAccumulator {
     m.torso_arm_s = seconds(torso_arm_);
     m.base_arm_s = seconds(base_arm_);
     m.bimanual_s = seconds(bimanual_);
-    m.coordinated_s = seconds(coordinated_);
+    // The paper: "we averaged the time spent on head-arm, torso-arm, and base-arm".
+    m.coordinated_s = (m.head_arm_s + m.torso_arm_s + m.base_arm_s) / 3.0;
+    m.coordinated_any_pair_s = seconds(any_pair_);
     m.discontinuation_s = seconds(idle_);
     m.discontinuation_episodes = idle_episodes_;
     m.discontinuation_longest_s = seconds(idle_longest_);
@@ -137,22 +191,21 @@ class MeasuresAccumulator {
         engaged_samples_ > 0 ? engaged_speed_sum_ / engaged_samples_ : 0.0;
     m.near_obstacle_ticks = near_;
     m.near_obstacle_s = seconds(near_);
-    m.near_obstacle_episodes = near_episodes_;
+    m.near_obstacle_episodes = near_episodes_.episodes();
     m.left_arm_length_limit_s = seconds(left_ext_);
     m.right_arm_length_limit_s = seconds(right_ext_);
     m.arm_length_limit_s = seconds(any_ext_);
+    m.left_arm_length_limit_episodes = left_ext_episodes_.episodes();
+    m.right_arm_length_limit_episodes = right_ext_episodes_.episodes();
+    m.arm_length_limit_episodes = any_ext_episodes_.episodes();
+    m.arm_length_limit_per_min = m.run_s > 0.0 ? 60.0 * m.arm_length_limit_episodes / m.run_s : 0.0;
     m.head_pan_limit_s = seconds(head_pan_);
+    m.head_pan_limit_episodes = head_pan_episodes_.episodes();
     m.head_tilt_limit_s = seconds(head_tilt_);
     m.damping_s = seconds(damping_);
     m.input_lost_s = seconds(input_lost_);
     return m;
   }
-
-  /// The tick period [s] this accumulator converts ticks with.
-  double period_s() const noexcept { return period_s_; }
-
- private:
-  static constexpr std::uint32_t count_if(bool b) noexcept { return b ? 1U : 0U; }
 
   double seconds(std::uint32_t ticks) const noexcept {
     return static_cast<double>(ticks) * period_s_;
@@ -174,20 +227,23 @@ class MeasuresAccumulator {
     }
   }
 
+  MeasuresParams params_;
   double period_s_;
   S near_m_;
+  PauseBridge<kMaxPauseTicks> bridge_;
 
   std::uint32_t ticks_ = 0;
   std::uint32_t head_ = 0, torso_ = 0, left_ = 0, right_ = 0, any_arm_ = 0, base_ = 0, any_ = 0;
   std::uint32_t head_arm_ = 0, head_base_ = 0, torso_arm_ = 0, base_arm_ = 0, bimanual_ = 0;
-  std::uint32_t coordinated_ = 0;
+  std::uint32_t any_pair_ = 0;
   std::uint32_t idle_ = 0, idle_episodes_ = 0, idle_run_ = 0, idle_longest_ = 0;
   std::uint32_t input_lost_ = 0;
   double speed_sum_ = 0.0, speed_max_ = 0.0, engaged_speed_sum_ = 0.0;
   std::uint32_t speed_samples_ = 0, engaged_samples_ = 0;
-  std::uint32_t near_ = 0, near_episodes_ = 0;
-  bool was_near_ = false;
+  std::uint32_t near_ = 0;
   std::uint32_t left_ext_ = 0, right_ext_ = 0, any_ext_ = 0, head_pan_ = 0, head_tilt_ = 0;
+  EpisodeCounter left_ext_episodes_, right_ext_episodes_, any_ext_episodes_;
+  EpisodeCounter head_pan_episodes_, near_episodes_;
   std::uint32_t damping_ = 0;
 };
 

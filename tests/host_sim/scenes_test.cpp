@@ -90,7 +90,10 @@ TEST(Strategies, CoordinatedOverlapsComponentsMore_WhenSamePlan) {
   };
   const measures::Measures seq = run(Strategy::kSequential);
   const measures::Measures coord = run(Strategy::kCoordinated);
-  EXPECT_GT(coord.coordinated_s, seq.coordinated_s + 1.0);
+  // The paper's figure (the mean of head-arm, torso-arm and base-arm): 0.03 s against 0.8 s
+  // today; in any of the four pairs (head-base too): 0.2 s against 10 s.
+  EXPECT_GT(coord.coordinated_s, seq.coordinated_s + 0.5);
+  EXPECT_GT(coord.coordinated_any_pair_s, seq.coordinated_any_pair_s + 5.0);
   EXPECT_LT(coord.run_s, seq.run_s);
 }
 

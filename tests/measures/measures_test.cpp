@@ -17,6 +17,8 @@ namespace {
 
 using Rec = io::TickRecord<double>;
 constexpr double kPeriodS = 0.01;  // 100 Hz: round numbers of seconds
+// Tick by tick (no minimum pause): the hand-worked sequences below count single ticks.
+constexpr MeasuresParams kTickLevel{0.1, 0.0};
 
 /// A record with the given active bits, far from obstacles, nothing else raised.
 Rec rec(std::uint32_t active) {
@@ -27,7 +29,7 @@ Rec rec(std::uint32_t active) {
 }
 
 Measures run(std::initializer_list<Rec> records) {
-  MeasuresAccumulator<double> acc(kPeriodS);
+  MeasuresAccumulator<double> acc(kPeriodS, kTickLevel);
   for (const Rec& r : records) {
     acc.add(r);
   }
@@ -59,7 +61,7 @@ TEST(Measures, OneIdleTick_IsOneDiscontinuationEpisode) {
 }
 
 TEST(Measures, AllActive_EveryActivationAndPairEqualsRunTime) {
-  MeasuresAccumulator<double> acc(kPeriodS);
+  MeasuresAccumulator<double> acc(kPeriodS, kTickLevel);
   for (int i = 0; i < 250; ++i) {
     acc.add(rec(kAll));
   }
@@ -67,7 +69,8 @@ TEST(Measures, AllActive_EveryActivationAndPairEqualsRunTime) {
   EXPECT_DOUBLE_EQ(m.run_s, 2.5);
   for (double v : {m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s,
                    m.any_arm_active_s, m.base_active_s, m.any_active_s, m.head_arm_s, m.head_base_s,
-                   m.torso_arm_s, m.base_arm_s, m.bimanual_s, m.coordinated_s}) {
+                   m.torso_arm_s, m.base_arm_s, m.bimanual_s, m.coordinated_s,
+                   m.coordinated_any_pair_s}) {
     EXPECT_DOUBLE_EQ(v, 2.5);
   }
   EXPECT_EQ(m.discontinuation_s, 0.0);
@@ -75,7 +78,7 @@ TEST(Measures, AllActive_EveryActivationAndPairEqualsRunTime) {
 }
 
 TEST(Measures, Alternating_HalfActiveAndOneEpisodePerIdleTick) {
-  MeasuresAccumulator<double> acc(kPeriodS);
+  MeasuresAccumulator<double> acc(kPeriodS, kTickLevel);
   for (int i = 0; i < 10; ++i) {
     acc.add(rec(i % 2 == 0 ? kHead : 0U));  // head, idle, head, idle, ...
   }
@@ -105,8 +108,10 @@ TEST(Measures, CoordinatedPairs_CountOnlyTicksWithBothActive) {
   EXPECT_DOUBLE_EQ(m.torso_arm_s, 0.01);  // 2
   EXPECT_DOUBLE_EQ(m.base_arm_s, 0.01);   // 3
   EXPECT_DOUBLE_EQ(m.bimanual_s, 0.01);   // 3
-  // head-torso (4) and torso-base (5) are not among the paper's four pairs.
-  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.04);
+  // The paper's figure averages head-arm, torso-arm and base-arm; any of the four pairs
+  // (head-base too) is 4 ticks; head-torso (4) and torso-base (5) are in none.
+  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.01);
+  EXPECT_DOUBLE_EQ(m.coordinated_any_pair_s, 0.04);
   EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.01);
 }
 
@@ -161,7 +166,7 @@ TEST(Measures, NearObstacle_StrictlyBelowTenCentimetres_WithEpisodes) {
 }
 
 TEST(Measures, NearObstacle_DistanceIsAParameter) {
-  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5});
+  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5, 0.0});
   Rec r = rec(0);
   r.min_obstacle_m = 0.3;
   acc.add(r);
@@ -184,6 +189,11 @@ TEST(Measures, Limits_ArmLengthHeadPanTilt) {
   EXPECT_DOUBLE_EQ(m.arm_length_limit_s, 0.03);
   EXPECT_DOUBLE_EQ(m.head_pan_limit_s, 0.02);
   EXPECT_DOUBLE_EQ(m.head_tilt_limit_s, 0.01);
+  EXPECT_EQ(m.left_arm_length_limit_episodes, 1U);
+  EXPECT_EQ(m.right_arm_length_limit_episodes, 1U);
+  EXPECT_EQ(m.arm_length_limit_episodes, 1U);
+  EXPECT_EQ(m.head_pan_limit_episodes, 1U);
+  EXPECT_DOUBLE_EQ(m.arm_length_limit_per_min, 60.0 / 0.06);
 }
 
 TEST(Measures, DampingAndInputLost) {
@@ -199,7 +209,7 @@ TEST(Measures, DampingAndInputLost) {
 }
 
 TEST(Measures, Reset_ForgetsRecordsKeepsPeriodAndParams) {
-  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5});
+  MeasuresAccumulator<double> acc(kPeriodS, MeasuresParams{0.5, 0.0});
   acc.add(rec(kAll));
   acc.reset();
   EXPECT_EQ(acc.result().ticks, 0U);
@@ -213,7 +223,7 @@ TEST(Measures, Reset_ForgetsRecordsKeepsPeriodAndParams) {
 TEST(Measures, LongRun_FloatScalar_ExactTimes) {
   // A long float run: times come from integer tick counts, so they stay exact.
   const std::uint32_t n = test_support::scaled(std::uint32_t{150000});
-  MeasuresAccumulator<float> acc(0.002F);
+  MeasuresAccumulator<float> acc(0.002F, kTickLevel);
   io::TickRecord<float> r;
   r.min_obstacle_m = 1.0F;
   r.hand_speed_mps = {0.1F, 0.3F};
@@ -235,7 +245,7 @@ TEST(Measures, Pipeline_CommandsToActiveFlagsToFigures) {
   // for ticks 20-49 (10 ticks of head-base), the right arm (engaged) moves 0.3 rad/s for
   // ticks 40-59 (10 ticks of base-arm), then nothing for ticks 60-99.
   const auto t = control::make_activity_thresholds(control::ActivityParams<double>{}, kPeriodS);
-  MeasuresAccumulator<double> acc(kPeriodS);
+  MeasuresAccumulator<double> acc(kPeriodS, kTickLevel);
   io::Command<double> prev;
   for (int i = 0; i < 100; ++i) {
     io::Command<double> cur = prev;
@@ -256,9 +266,123 @@ TEST(Measures, Pipeline_CommandsToActiveFlagsToFigures) {
   EXPECT_DOUBLE_EQ(m.head_base_s, 0.10);
   EXPECT_DOUBLE_EQ(m.base_arm_s, 0.10);
   EXPECT_DOUBLE_EQ(m.head_arm_s, 0.0);
-  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.20);
+  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.10 / 3.0);
+  EXPECT_DOUBLE_EQ(m.coordinated_any_pair_s, 0.20);
   EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.40);
   EXPECT_EQ(m.discontinuation_episodes, 1U);
+}
+
+// --- A person's time scale (MeasuresParams::min_pause_s, default 0.25 s) ---------------
+
+/// n records with the given bits.
+void add_n(MeasuresAccumulator<double>& acc, std::uint32_t bits, int n) {
+  for (int i = 0; i < n; ++i) {
+    acc.add(rec(bits));
+  }
+}
+
+TEST(MeasuresPersonScale, PauseShorterThanMinimum_IsNotAPause) {
+  // GIVEN 100 Hz and the default 0.25 s: gaps of up to 24 ticks are filled.
+  MeasuresAccumulator<double> acc(kPeriodS);
+  EXPECT_EQ(acc.pause_gap_ticks(), 24U);
+  add_n(acc, kRight, 50);
+  add_n(acc, 0, 24);  // 0.24 s: flicker, the arm is still in use
+  add_n(acc, kRight, 50);
+  add_n(acc, 0, 25);  // 0.25 s: a pause
+  add_n(acc, kRight, 10);
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.right_arm_active_s, 1.34);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.25);
+  EXPECT_EQ(m.discontinuation_episodes, 1U);
+  EXPECT_DOUBLE_EQ(m.discontinuation_longest_s, 0.25);
+}
+
+TEST(MeasuresPersonScale, FlickeringActivity_CountsAsOneStretchOfControl) {
+  // GIVEN an arm active on every third tick for 3 s (a hand hovering at the threshold)
+  MeasuresAccumulator<double> acc(kPeriodS);
+  for (int i = 0; i < 300; ++i) {
+    acc.add(rec(i % 3 == 0 ? kLeft : 0U));
+  }
+  add_n(acc, 0, 100);
+  const Measures m = acc.result();
+  // THEN active from its first to its last active tick (0 to 297), then one pause
+  EXPECT_DOUBLE_EQ(m.left_arm_active_s, 2.98);
+  EXPECT_EQ(m.discontinuation_episodes, 1U);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 1.02);
+  // tick by tick the same run has 100 episodes
+  MeasuresAccumulator<double> ticks(kPeriodS, kTickLevel);
+  for (int i = 0; i < 300; ++i) {
+    ticks.add(rec(i % 3 == 0 ? kLeft : 0U));
+  }
+  EXPECT_EQ(ticks.result().discontinuation_episodes, 100U);
+}
+
+TEST(MeasuresPersonScale, LeadingAndTrailingIdle_AreNotFilled) {
+  MeasuresAccumulator<double> acc(kPeriodS);
+  add_n(acc, 0, 5);  // before the operator starts
+  add_n(acc, kBase, 10);
+  add_n(acc, 0, 3);  // cut by the end of the run
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.base_active_s, 0.10);
+  EXPECT_DOUBLE_EQ(m.discontinuation_s, 0.08);
+  EXPECT_EQ(m.discontinuation_episodes, 2U);
+}
+
+TEST(MeasuresPersonScale, PairsUseTheFilledActivity_WhenBothFlicker) {
+  // GIVEN head and arm each flickering out of phase: tick by tick never together
+  MeasuresAccumulator<double> acc(kPeriodS);
+  MeasuresAccumulator<double> ticks(kPeriodS, kTickLevel);
+  for (int i = 0; i < 100; ++i) {
+    const std::uint32_t b = i % 2 == 0 ? kHead : kRight;
+    acc.add(rec(b));
+    ticks.add(rec(b));
+  }
+  EXPECT_EQ(ticks.result().head_arm_s, 0.0);
+  // THEN at a person's scale both are in use from tick 1 to tick 98: head-arm 0.98 s
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.head_arm_s, 0.98);
+  EXPECT_DOUBLE_EQ(m.coordinated_s, 0.98 / 3.0);
+}
+
+TEST(MeasuresPersonScale, ResultMidRun_LeavesTheAccumulatorRunning) {
+  MeasuresAccumulator<double> acc(kPeriodS);
+  add_n(acc, kTorso, 10);
+  add_n(acc, 0, 10);
+  EXPECT_DOUBLE_EQ(acc.result().discontinuation_s, 0.10);  // as if the run ended here
+  add_n(acc, kTorso, 10);                                  // the gap was flicker after all
+  const Measures m = acc.result();
+  EXPECT_DOUBLE_EQ(m.torso_active_s, 0.30);
+  EXPECT_EQ(m.discontinuation_s, 0.0);
+}
+
+TEST(MeasuresPersonScale, LimitEpisodes_JoinRaisesWithinTheMinimumPause) {
+  auto lim = [](std::uint32_t bits) {
+    Rec r = rec(0);
+    r.limits_hit = bits;
+    return r;
+  };
+  MeasuresAccumulator<double> acc(kPeriodS);
+  for (int k = 0; k < 3; ++k) {  // three stretches, each flickering at the threshold
+    for (int i = 0; i < 40; ++i) {
+      acc.add(lim(i % 2 == 0 ? io::kLimitRightArmExtension | io::kLimitHeadPan : 0U));
+    }
+    add_n(acc, 0, 30);
+  }
+  const Measures m = acc.result();
+  EXPECT_EQ(m.right_arm_length_limit_episodes, 3U);
+  EXPECT_EQ(m.arm_length_limit_episodes, 3U);
+  EXPECT_EQ(m.left_arm_length_limit_episodes, 0U);
+  EXPECT_EQ(m.head_pan_limit_episodes, 3U);
+  EXPECT_DOUBLE_EQ(m.right_arm_length_limit_s, 0.60);  // durations stay tick-exact
+  EXPECT_DOUBLE_EQ(m.arm_length_limit_per_min, 60.0 * 3.0 / 2.1);
+}
+
+TEST(MeasuresPersonScale, MinimumPauseIsClampedToTheBridgeCapacity) {
+  EXPECT_EQ(pause_gap_ticks(0.25, 0.002), 124U);
+  EXPECT_EQ(pause_gap_ticks(0.0, 0.002), 0U);
+  EXPECT_EQ(pause_gap_ticks(0.25, 0.0), 0U);
+  EXPECT_EQ(pause_gap_ticks(std::numeric_limits<double>::quiet_NaN(), 0.002), 0U);
+  EXPECT_EQ(pause_gap_ticks(10.0, 0.002), kMaxPauseTicks);
 }
 
 TEST(MeasureTable, NamesUniqueAndEveryEntryHasOneField) {
@@ -269,7 +393,7 @@ TEST(MeasureTable, NamesUniqueAndEveryEntryHasOneField) {
     EXPECT_NE(f.kind == MeasureKind::kReal, f.real == nullptr) << f.name;
     EXPECT_NE(f.kind == MeasureKind::kCount, f.count == nullptr) << f.name;
   }
-  EXPECT_EQ(kMeasureFields.size(), 31U);
+  EXPECT_EQ(kMeasureFields.size(), 37U);
 }
 
 TEST(MeasureTable, FindAndReadByName) {
