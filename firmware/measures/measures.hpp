@@ -130,7 +130,8 @@ class MeasuresAccumulator {
     const bool right = (a & io::kActiveRightArm) != 0;
     const bool arm = left || right;
     const bool base = (a & io::kActiveBase) != 0;
-    const bool any = head || torso || arm || base;
+    // In control: some component active, or switching between components within the pause.
+    const bool any = (a & PauseBridge<kMaxPauseTicks>::kAny) != 0;
 
     head_ += count_if(head);
     torso_ += count_if(torso);

@@ -4,7 +4,8 @@
 // a pause shorter than a person's reaction is not a decision to stop. PauseBridge delays the
 // io::ActiveFlag bits by at most `kCapacity` ticks and fills every gap of a component that
 // is shorter than the minimum pause and lies between two of its active ticks; the bits it
-// releases are final. Gaps at the start of a run (before the first activity) or cut by its
+// releases are final. A sixth bit, "any component", is filled the same way, so that
+// switching from one component to another within the minimum pause is not a pause either. Gaps at the start of a run (before the first activity) or cut by its
 // end are not filled: nothing says the operator was still in control there.
 
 #include <array>
@@ -17,7 +18,8 @@ namespace teleop::measures {
 template <std::size_t kCapacity>
 class PauseBridge {
  public:
-  static constexpr std::size_t kBits = 5;  ///< kActiveHead ... kActiveBase: bits 0-4
+  static constexpr std::size_t kBits = 6;  ///< kActiveHead ... kActiveBase (bits 0-4), kAny
+  static constexpr std::uint8_t kAny = 1U << 5;  ///< set on push when any of bits 0-4 is
 
   /// `max_gap_ticks`: the longest gap that is filled (clamped to the capacity); 0 disables.
   explicit constexpr PauseBridge(std::size_t max_gap_ticks) noexcept
@@ -29,6 +31,10 @@ class PauseBridge {
   /// any), with its gaps filled.
   template <class Release>
   void push(std::uint8_t bits, Release&& release) noexcept {
+    bits = static_cast<std::uint8_t>(bits & 0x1FU);
+    if (bits != 0) {
+      bits = static_cast<std::uint8_t>(bits | kAny);
+    }
     for (std::size_t c = 0; c < kBits; ++c) {
       const auto bit = static_cast<std::uint8_t>(1U << c);
       if ((bits & bit) == 0) {

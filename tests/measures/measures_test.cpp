@@ -317,6 +317,22 @@ TEST(MeasuresPersonScale, FlickeringActivity_CountsAsOneStretchOfControl) {
   EXPECT_EQ(ticks.result().discontinuation_episodes, 100U);
 }
 
+TEST(MeasuresPersonScale, SwitchingComponentsWithinTheMinimum_IsNotAPause) {
+  // GIVEN the arm, 0.1 s of nothing, then the base (each component used once)
+  MeasuresAccumulator<double> acc(kPeriodS);
+  add_n(acc, kRight, 30);
+  add_n(acc, 0, 10);
+  add_n(acc, kBase, 30);
+  const Measures m = acc.result();
+  // THEN no pause, the operator was in control throughout, and no component was filled
+  EXPECT_EQ(m.discontinuation_episodes, 0U);
+  EXPECT_EQ(m.discontinuation_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.any_active_s, 0.70);
+  EXPECT_DOUBLE_EQ(m.right_arm_active_s, 0.30);
+  EXPECT_DOUBLE_EQ(m.base_active_s, 0.30);
+  EXPECT_EQ(m.base_arm_s, 0.0);
+}
+
 TEST(MeasuresPersonScale, LeadingAndTrailingIdle_AreNotFilled) {
   MeasuresAccumulator<double> acc(kPeriodS);
   add_n(acc, 0, 5);  // before the operator starts
