@@ -123,9 +123,10 @@ class Core {
     f.torso =
         torso_.step(TorsoIn<S>{dir, operate && f.pads_valid, base_must_stop(f) || f.estop.stopped});
 
-    // Safety-aware damping: an arm extended beyond delta_arm, or the torso above
-    // delta_torso in the lift-joint coordinate.
-    f.damping = extended || (torso_.has_lift() && delta_torso_ < f.torso.lift_m);
+    // Safety-aware damping (Algorithm 1): an arm extended beyond delta_arm, or the torso
+    // height target T_z above delta_torso in the lift-joint coordinate. The target, not the
+    // ramping command: damping starts with the press that raises T_z, not 0.3 s later.
+    f.damping = extended || (torso_.has_lift() && delta_torso_ < f.torso.target_m);
 
     // Base (constrained): pads, damping, the LiDAR guard, the e-stop, then the hard caps
     // (speed, acceleration) last, the guard re-imposed by reduction only (base_control.hpp).

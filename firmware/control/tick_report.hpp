@@ -89,7 +89,9 @@ class TickReport {
       as.engaged = a.engaged;
       as.homing = a.homing;
       as.gripper_closed = a.gripper_closed;
-      as.extension_warning = a.flags.extension;
+      // Algorithm 1 warns while the arm is driven; the damping rule and the limit bit use
+      // the extension either way.
+      as.extension_warning = a.flags.extension && a.engaged;
       as.extension_m = a.extension_m;
       as.ik_status = static_cast<std::uint8_t>(a.ik_status);
       out.record.engaged[i] = a.engaged;

@@ -22,7 +22,8 @@ struct TorsoIn {
 
 template <class S>
 struct TorsoOut {
-  S lift_m = S(0);  ///< commanded lift [m]
+  S lift_m = S(0);    ///< commanded lift [m]
+  S target_m = S(0);  ///< the operator's height target T_z [m], which the command follows
   std::uint32_t limits = 0;
 };
 
@@ -54,6 +55,7 @@ class TorsoController {
       steps_ = 0;
       held_ = 0;
       out.lift_m = cmd_;
+      out.target_m = cmd_;
       return out;
     }
     if (has_lift_ && in.usable) {
@@ -86,6 +88,7 @@ class TorsoController {
     const S t = target();
     cmd_ += math::clamp(t - cmd_, -max_step_, max_step_);
     out.lift_m = cmd_;
+    out.target_m = t;
     return out;
   }
 

@@ -211,5 +211,27 @@ TEST(Arm, ExtensionAboveDeltaArmRaisesTheWarning) {
   EXPECT_TRUE(warned);
 }
 
+TEST(Arm, ExtensionWarningOnlyWhileEngaged_DampingEitherWay) {
+  // GIVEN the right arm reached out past delta_arm
+  Loop<double> loop;
+  loop.run(5);
+  loop.click_grip(kR);
+  for (int k = 0; k < 1000 && !loop.last.status.arms[kR].extension_warning; ++k) {
+    loop.move_hand(kR, 0.0, 0.0, -0.0005);
+    loop.tick();
+  }
+  ASSERT_TRUE(loop.last.status.arms[kR].extension_warning);
+  // WHEN the operator pauses the arm there
+  loop.click_grip(kR);
+  const auto out = loop.tick();
+  // THEN no warning (Algorithm 1 warns while driving), but the extension still damps the
+  // base and still counts as the arm at its length limit
+  ASSERT_FALSE(out.status.arms[kR].engaged);
+  EXPECT_GT(out.status.arms[kR].extension_m, 0.7);
+  EXPECT_FALSE(out.status.arms[kR].extension_warning);
+  EXPECT_TRUE(out.status.damping_active);
+  EXPECT_NE(out.status.limits_hit & io::kLimitRightArmExtension, 0U);
+}
+
 }  // namespace
 }  // namespace teleop::control

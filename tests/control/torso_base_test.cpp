@@ -204,11 +204,37 @@ TEST(Base, TorsoAboveDeltaTorsoDampsTheBase) {
   bool damped = false;
   for (int k = 0; k < 3000; ++k) {
     const auto out = loop.tick();
-    EXPECT_EQ(out.status.damping_active, out.command.torso_lift_m > 0.12);
+    EXPECT_EQ(out.status.damping_active, loop.core.torso_target_m() > 0.12);
     damped = damped || out.status.damping_active;
   }
   EXPECT_TRUE(damped);
   EXPECT_EQ(loop.last.command.base.vx_mps, 0.125);
+}
+
+TEST(Base, DampingFollowsTheTorsoTarget_NotTheRampingCommand) {
+  // GIVEN TIAGo at 0.10 m (two steps) driving at full speed, delta_torso = 0.12 m
+  Loop<double> loop(0.0);
+  for (int k = 0; k < 2; ++k) press_right(loop, 0.0, 0.9);
+  loop.left_pad(0.0, 1.0, true);
+  loop.run(3000);
+  ASSERT_NEAR(loop.last.command.torso_lift_m, 0.10, 1e-12);
+  ASSERT_FALSE(loop.last.status.damping_active);
+  ASSERT_EQ(loop.last.command.base.vx_mps, 0.25);
+  // WHEN a third press raises T_z to 0.15 m: damped on the press's tick, the lift still low
+  loop.right_pad(0.0, 0.9, true);
+  auto out = loop.tick();
+  EXPECT_NEAR(loop.core.torso_target_m(), 0.15, 1e-12);
+  EXPECT_LT(out.command.torso_lift_m, 0.12);
+  EXPECT_TRUE(out.status.damping_active);
+  EXPECT_EQ(out.command.base.vx_mps, 0.125);
+  loop.right_pad(0.0, 0.0, false);
+  loop.run(3000);
+  ASSERT_NEAR(loop.last.command.torso_lift_m, 0.15, 1e-12);
+  // AND a down press to 0.10 m releases it at once, the lift still above delta_torso
+  loop.right_pad(0.0, -0.9, true);
+  out = loop.tick();
+  EXPECT_GT(out.command.torso_lift_m, 0.12);
+  EXPECT_FALSE(out.status.damping_active);
 }
 
 }  // namespace
