@@ -35,18 +35,24 @@ if(TELEOP_BUILD_HOST_SIM)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
   # fontconfig: only to free its caches at exit (cairo's text uses it).
   pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+  # FFmpeg (libavcodec with libx264, libavformat's MP4 muxer, libswscale): --video.
+  pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
   add_library(teleop_host_sim STATIC
     render_topdown.cpp
     render_gui.cpp
     render_png.cpp
+    gui_warnings.cpp
+    gui_events.cpp
+    run_pictures.cpp
+    video_writer.cpp
     serve_run.cpp
     app.cpp
   )
   # cairo and fontconfig are system headers: their warnings are not ours.
   target_include_directories(teleop_host_sim SYSTEM PUBLIC ${CAIRO_INCLUDE_DIRS}
-                             ${FONTCONFIG_INCLUDE_DIRS})
+                             ${FONTCONFIG_INCLUDE_DIRS} ${FFMPEG_INCLUDE_DIRS})
   target_link_libraries(teleop_host_sim PUBLIC teleop_host_sim_world ${CAIRO_LINK_LIBRARIES}
-                        ${FONTCONFIG_LINK_LIBRARIES})
+                        ${FONTCONFIG_LINK_LIBRARIES} ${FFMPEG_LINK_LIBRARIES})
 
   add_executable(host_sim main.cpp)
   target_link_libraries(host_sim PRIVATE teleop_host_sim)

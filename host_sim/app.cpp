@@ -12,6 +12,7 @@
 #include "host_sim/output_file.hpp"
 #include "host_sim/render.hpp"
 #include "host_sim/run_limits.hpp"
+#include "host_sim/run_pictures.hpp"
 #include "host_sim/run_report.hpp"
 #include "host_sim/serve_run.hpp"
 #include "host_sim/simulation.hpp"
@@ -98,6 +99,11 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     out << list_params_text(params.params);
     return 0;
   }
+  if (!o.serve.empty() && o.video) {
+    err << "host_sim: --video records a headless run (with --serve the pictures are the "
+           "robot's camera: --camera)\n";
+    return 2;
+  }
   if (!o.serve.empty()) {
     ServeOptions so;
     so.robot = o.serve;
@@ -168,15 +174,29 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
   Simulation sim(scene, make_core_controller(o.profile, params.params, scene.time_limit_s),
                  std::move(op), ro);
   sim.set_log(&log);
+  RunPictures pictures(dir, o.video, o.video_fps);
+  std::string pictures_error = pictures.start(sim);
+  if (!pictures_error.empty()) {
+    err << "host_sim: " << pictures_error << "\n";
+    return 1;
+  }
   ProgressBar bar(sim.duration_s());
   const auto* scripted = dynamic_cast<const ScriptedOperator*>(&sim.op());
-  // A log that cannot be written ends the run: the rest of it would be lost too.
-  while (sim.step() && log.ok()) {
+  // A log or a picture that cannot be written ends the run: the rest would be lost too.
+  while (sim.step() && log.ok() && pictures_error.empty()) {
+    pictures_error = pictures.after_step(sim);
     bar.update(sim.t_s(), scripted != nullptr ? scripted->current() : "replay");
   }
   bar.finish();
   if (!log.close()) {
     err << "host_sim: " << log.error() << "\n";
+    return 1;
+  }
+  if (pictures_error.empty()) {
+    pictures_error = pictures.finish(sim);
+  }
+  if (!pictures_error.empty()) {
+    err << "host_sim: " << pictures_error << "\n";
     return 1;
   }
 
@@ -197,7 +217,14 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     return 1;
   }
   out << summary_text(sim, info);
-  out << "  outputs        " << dir << "{log.csv,measures.json,topdown.png,gui.png}\n";
+  out << "  outputs        " << dir << "{log.csv,measures.json,topdown.png,gui.png"
+      << (o.video ? ",run.mp4" : "") << "}\n";
+  out << "  events         " << pictures.events() << " GUI frames in " << dir << "events/";
+  if (o.video) {
+    out << "; run.mp4: " << pictures.video_frames() << " frames at " << o.video_fps << " fps ("
+        << pictures.video_codec() << ")";
+  }
+  out << "\n";
   return 0;
 }
 }  // namespace

@@ -276,14 +276,17 @@ bool is_csv_operator(const std::string& op) {
 std::string usage() {
   return "usage: host_sim [--list] [--scene NAME] [--operator NAME|FILE.csv] [--seconds S]\n"
          "                [--seed N] [--out DIR] [--profile tiago|g1] [--params FILE]\n"
-         "                [--param NAME=VALUE]... [--list-params] [--help]\n"
+         "                [--param NAME=VALUE]... [--list-params] [--video] [--video-fps N]\n"
+         "                [--help]\n"
          "       host_sim --serve ros2|unitree [--scene NAME] [--domain N]\n"
          "                [--dds default|loopback|IFACE] [--clock wall|sim] [--idle-timeout S]\n"
          "                [--camera HZ]\n"
          "                [--seconds S] [--seed N] [--out DIR] [--params FILE] [--param ...]\n"
          "Runs a scene of the simulated home headless with a scripted (or recorded) VR\n"
          "operator driving the control core; writes log.csv, measures.json, topdown.png and\n"
-         "gui.png to DIR (default ./host_sim_out). With no arguments: the default scene\n"
+         "gui.png to DIR (default ./host_sim_out), and the GUI at each event that matters to\n"
+         "DIR/events/ (--video adds run.mp4, the top-down view beside the GUI at N frames per\n"
+         "simulated second, default 25). With no arguments: the default scene\n"
          "with its sequential operator. --seconds caps the run, at most 86400 s (a recording\n"
          "runs to its last t + 1 s; its t must stay within that cap too; a row with dropout=1\n"
          "sends nothing until the next row). --params reads `name = value` lines, --param\n"
@@ -322,9 +325,14 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       p.options.list_params_markdown = true;
       continue;
     }
+    if (a == "--video") {
+      p.options.video = true;
+      continue;
+    }
     static const std::vector<std::string> kValued{
         "--scene",  "--operator", "--seconds", "--seed", "--out",   "--profile",      "--param",
-        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout", "--camera"};
+        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout", "--camera",
+        "--video-fps"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }
@@ -391,6 +399,12 @@ CliParse parse_cli(const std::vector<std::string>& args) {
         return fail("--camera wants pictures per second in [0, 30], got '" + v + "'");
       }
       p.options.camera_hz = hz;
+    } else if (a == "--video-fps") {
+      std::uint32_t fps = 0;
+      if (!parse_seed(v, fps) || fps < 1U || fps > 60U) {
+        return fail("--video-fps wants frames per second in [1, 60], got '" + v + "'");
+      }
+      p.options.video_fps = static_cast<int>(fps);
     } else if (a == "--profile") {
       if (!contains(profile_names(), v)) {
         return fail("unknown profile '" + v + "' (tiago or g1)");

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host_sim/controller.hpp"
+#include "host_sim/gui_warnings.hpp"
 #include "host_sim/render.hpp"
 #include "host_sim/render_png.hpp"
 #include "host_sim/simulation.hpp"
@@ -34,11 +35,8 @@ void rounded(cairo_t* cr, double x, double y, double w, double h, double r) {
   cairo_close_path(cr);
 }
 
-/// A threshold as the GUI prints it ("0.7", "0.55").
 std::string short_num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  return gui_number(v);
 }
 
 /// One arm's panel: ACTIVE / PAUSED, gripper, extension and its warning (above delta_arm_m).
@@ -142,48 +140,28 @@ void minimap(cairo_t* cr, double cx, double cy, double radius_px, double footpri
   text(cr, cx - 45, cy + radius_px + 28, v, 13);
 }
 
-std::vector<std::string> warnings(const io::Status<double>& s, const control::ControlParams& p) {
-  std::vector<std::string> w;
-  const std::uint32_t l = s.limits_hit;
-  if ((s.input_flags & io::kInputLost) != 0U) {
-    w.emplace_back("INPUT LOST - base stopped");
-  }
-  if ((s.input_flags & (io::kInputTrackingLostLeft | io::kInputTrackingLostRight)) != 0U) {
-    w.emplace_back("CONTROLLER TRACKING LOST");
-  }
-  if (s.damping_active) {
-    w.emplace_back("BASE SLOWED (x" + short_num(p.damping_alpha) + ")");
-  }
-  if ((l & io::kLimitHeadPan) != 0U) {
-    w.emplace_back("HEAD PAN LIMIT");
-  }
-  if ((l & io::kLimitHeadTilt) != 0U) {
-    w.emplace_back("HEAD TILT LIMIT");
-  }
-  if ((l & (io::kLimitLeftArmReach | io::kLimitRightArmReach)) != 0U) {
-    w.emplace_back("ARM CANNOT REACH");
-  }
-  if ((l & (io::kLimitLeftArmJoint | io::kLimitRightArmJoint)) != 0U) {
-    w.emplace_back("ARM JOINT LIMIT");
-  }
-  if ((l & io::kLimitTorso) != 0U) {
-    w.emplace_back("TORSO AT LIMIT");
-  }
-  if (s.minimap.proximity == io::Proximity::kRed) {
-    w.emplace_back("OBSTACLE < " + short_num(p.proximity_red_m) + " m");
-  }
-  if (s.minimap.proximity == io::Proximity::kNoScan) {
-    w.emplace_back("NO LIDAR SCAN");
-  }
-  return w;
-}
 }  // namespace
 
+PictureSize gui_size() {
+  return {kW, kH};
+}
+
 std::string gui_png(const Simulation& sim) {
-  const io::Status<double>& s = sim.status();
-  const control::ControlParams& params = sim.controller().params();
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, kW, kH);
   cairo_t* cr = cairo_create(surface);
+  draw_gui(cr, sim);
+  cairo_destroy(cr);
+  std::string png = png_bytes(surface);
+  cairo_surface_destroy(surface);
+  return png;
+}
+
+void draw_gui(cairo_t* cr, const Simulation& sim) {
+  const io::Status<double>& s = sim.status();
+  const control::ControlParams& params = sim.controller().params();
+  cairo_save(cr);
+  cairo_rectangle(cr, 0, 0, kW, kH);
+  cairo_clip(cr);
   // Stand-in for the head camera's video: a dim room gradient.
   cairo_pattern_t* bg = cairo_pattern_create_linear(0, 0, 0, kH);
   cairo_pattern_add_color_stop_rgb(bg, 0, 0.32, 0.34, 0.38);
@@ -215,9 +193,10 @@ std::string gui_png(const Simulation& sim) {
     text(cr, kW / 2.0 - 48, 52, t, 32, true);
   }
 
-  const std::vector<std::string> w = warnings(s, params);
+  const std::vector<GuiWarning> w = gui_warnings(s, params);
   double y = kH - 40.0 - 30.0 * static_cast<double>(w.size());
-  for (const std::string& line : w) {
+  for (const GuiWarning& warning : w) {
+    const std::string& line = warning.text;
     rounded(cr, kW / 2.0 - 150, y - 21, 300, 28, 6);
     cairo_set_source_rgba(cr, 0.8, 0.35, 0.0, 0.85);
     cairo_fill(cr);
@@ -229,11 +208,7 @@ std::string gui_png(const Simulation& sim) {
   std::snprintf(foot, sizeof foot, "tick %u   t = %.1f s", s.tick, sim.t_s());
   cairo_set_source_rgba(cr, 1, 1, 1, 0.6);
   text(cr, kW - 200, kH - 14, foot, 12);
-
-  cairo_destroy(cr);
-  std::string png = png_bytes(surface);
-  cairo_surface_destroy(surface);
-  return png;
+  cairo_restore(cr);
 }
 
 }  // namespace teleop::host_sim

@@ -49,7 +49,15 @@ void object_colour(cairo_t* cr, Where w) {
 }
 }  // namespace
 
-std::string topdown_png(const Simulation& sim) {
+namespace {
+struct Frame {
+  View view;
+  double scale;
+  double margin;
+  PictureSize size;
+};
+
+Frame frame_of(const Simulation& sim) {
   const SceneLayout& l = sim.objects().layout();
   const double room_w = 2.0 * l.room.half_extent.x + 0.2;
   const double room_h = 2.0 * l.room.half_extent.y + 0.2;
@@ -57,10 +65,37 @@ std::string topdown_png(const Simulation& sim) {
   const double margin = 20.0;
   const int w = static_cast<int>(room_w * scale + 2 * margin);
   const int h = static_cast<int>(room_h * scale + 2 * margin + 50);
-  const View v{scale, l.room.center.x - room_w / 2.0, l.room.center.y + room_h / 2.0, margin};
+  return {View{scale, l.room.center.x - room_w / 2.0, l.room.center.y + room_h / 2.0, margin},
+          scale, margin, PictureSize{w, h}};
+}
+}  // namespace
 
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+PictureSize topdown_size(const Simulation& sim) {
+  return frame_of(sim).size;
+}
+
+std::string topdown_png(const Simulation& sim) {
+  const PictureSize size = topdown_size(sim);
+  cairo_surface_t* surface =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, size.width, size.height);
   cairo_t* cr = cairo_create(surface);
+  draw_topdown(cr, sim);
+  cairo_destroy(cr);
+  std::string png = png_bytes(surface);
+  cairo_surface_destroy(surface);
+  return png;
+}
+
+void draw_topdown(cairo_t* cr, const Simulation& sim) {
+  const SceneLayout& l = sim.objects().layout();
+  const Frame frame = frame_of(sim);
+  const View& v = frame.view;
+  const double scale = frame.scale;
+  const double margin = frame.margin;
+  const int h = frame.size.height;
+  cairo_save(cr);
+  cairo_rectangle(cr, 0, 0, frame.size.width, frame.size.height);
+  cairo_clip(cr);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
 
@@ -177,11 +212,7 @@ std::string topdown_png(const Simulation& sim) {
                 e.total());
   cairo_set_source_rgb(cr, 0, 0, 0);
   label(cr, margin, h - 20, caption, 13);
-
-  cairo_destroy(cr);
-  std::string png = png_bytes(surface);
-  cairo_surface_destroy(surface);
-  return png;
+  cairo_restore(cr);
 }
 
 }  // namespace teleop::host_sim

@@ -12,6 +12,8 @@ teleop_add_test(test_host_sim SOURCES
   output_errors_test.cpp
   render_caches_env.cpp
   guard_test.cpp
+  gui_events_test.cpp
+  video_writer_test.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES

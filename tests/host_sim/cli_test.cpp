@@ -54,6 +54,18 @@ TEST(Cli, Camera_IsARateInRange_OnlyForServe) {
   expect_bad({"--camera", "2"}, "only with --serve ros2");
 }
 
+TEST(Cli, Video_IsAFlagWithAFrameRateInRange) {
+  EXPECT_FALSE(parse_cli({}).options.video);
+  EXPECT_EQ(parse_cli({}).options.video_fps, 25);
+  const CliParse p = parse_cli({"--video", "--video-fps", "60"});
+  ASSERT_TRUE(p.ok()) << p.error;
+  EXPECT_TRUE(p.options.video);
+  EXPECT_EQ(p.options.video_fps, 60);
+  expect_bad({"--video-fps", "0"}, "--video-fps");
+  expect_bad({"--video-fps", "61"}, "--video-fps");
+  expect_bad({"--video-fps", "2.5"}, "--video-fps");
+}
+
 TEST(Cli, Exit2_WhenUnknownFlag) {
   expect_bad({"--frobnicate"}, "unknown argument");
 }

@@ -46,6 +46,34 @@ TEST_P(FullDisk, Exit1NamingTheFile_WhenAnOutputHitsAFullDisk) {
 INSTANTIATE_TEST_SUITE_P(EveryOutput, FullDisk,
                          testing::Values("log.csv", "measures.json", "topdown.png", "gui.png"));
 
+TEST(OutputErrors, Exit1NamingTheFile_WhenTheVideoOrTheEventIndexHitsAFullDisk) {
+  if (!std::filesystem::exists("/dev/full")) {
+    GTEST_SKIP() << "no /dev/full";
+  }
+  for (const std::string name : {"run.mp4", "events/events.csv"}) {
+    const std::string dir = fresh_dir("full_pictures");
+    std::filesystem::create_directories(dir + "/events");
+    const std::string path = dir + "/" + name;
+    std::filesystem::create_symlink("/dev/full", path);
+    const AppRun r = run({"--scene", "unimanual_translation", "--seconds", "0.2", "--video",
+                          "--video-fps", "10", "--out", dir});
+    expect_write_error(r, path, "No space left on device");
+    EXPECT_EQ(r.out.find("outputs"), std::string::npos) << "no summary after a failed output";
+  }
+}
+
+TEST(OutputErrors, VideoAndEventsAreWritten_WhenAsked) {
+  const std::string dir = fresh_dir("video_run");
+  const AppRun r = run({"--scene", "unimanual_translation", "--seconds", "1", "--video",
+                        "--video-fps", "10", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/run.mp4") > 0U);
+  // 1 s at 10 frames a second: frames at 0.0, 0.1, ... 1.0 s, the last the end state.
+  EXPECT_NE(r.out.find("run.mp4: 11 frames at 10 fps"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/events/events.csv"));
+  EXPECT_EQ(run({"--serve", "ros2", "--video"}).code, 2);
+}
+
 TEST(OutputErrors, Exit1NamingTheFile_WhenAnOutputPathIsADirectory) {
   const std::string dir = fresh_dir("output_is_dir");
   std::filesystem::create_directories(dir + "/measures.json");
