@@ -13,6 +13,7 @@ add_library(teleop_host_sim_world STATIC
   objects.cpp
   core_controller.cpp
   scripted_operator.cpp
+  operator_population.cpp
   operator_actions.cpp
   csv_operator.cpp
   scene_registry.cpp

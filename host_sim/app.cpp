@@ -9,6 +9,7 @@
 
 #include "host_sim/cli.hpp"
 #include "host_sim/csv_operator.hpp"
+#include "host_sim/operator_population.hpp"
 #include "host_sim/output_file.hpp"
 #include "host_sim/render.hpp"
 #include "host_sim/run_limits.hpp"
@@ -151,7 +152,14 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     op = std::make_unique<CsvOperator>(std::move(load.rows));
   } else {
     const Strategy st = o.op == "coordinated" ? Strategy::kCoordinated : Strategy::kSequential;
-    op = std::make_unique<ScriptedOperator>(scene.plan(), st, o.seed);
+    if (o.participant >= 0) {
+      const auto n = static_cast<std::uint32_t>(o.participant);
+      // The person's own random stream (pauses, distractions), apart from the scene's seed.
+      op = std::make_unique<ScriptedOperator>(scene.plan(), st, o.seed ^ (n * 0x9E3779B9U),
+                                              participant_style(n));
+    } else {
+      op = std::make_unique<ScriptedOperator>(scene.plan(), st, o.seed);
+    }
   }
 
   const std::string made = create_output_dir(o.out_dir);
@@ -200,7 +208,11 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     return 1;
   }
 
-  const RunInfo info{scene.name, o.op, o.profile, o.seed};
+  RunInfo info{scene.name, o.op, o.profile, o.seed};
+  if (o.participant >= 0) {
+    info.participant = o.participant;
+    info.participant_style = participant_style(static_cast<std::uint32_t>(o.participant));
+  }
   const auto write_picture = [](const std::string& path, const std::string& png) {
     return png.empty() ? output_error(path, "cairo could not draw the picture")
                        : write_output_file(path, png);

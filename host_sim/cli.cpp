@@ -276,7 +276,8 @@ bool is_csv_operator(const std::string& op) {
 std::string usage() {
   return "usage: host_sim [--list] [--scene NAME] [--operator NAME|FILE.csv] [--seconds S]\n"
          "                [--seed N] [--out DIR] [--profile tiago|g1] [--params FILE]\n"
-         "                [--param NAME=VALUE]... [--list-params] [--video] [--video-fps N]\n"
+         "                [--param NAME=VALUE]... [--list-params] [--participant N]\n"
+         "                [--video] [--video-fps N]\n"
          "                [--help]\n"
          "       host_sim --serve ros2|unitree [--scene NAME] [--domain N]\n"
          "                [--dds default|loopback|IFACE] [--clock wall|sim] [--idle-timeout S]\n"
@@ -285,7 +286,9 @@ std::string usage() {
          "Runs a scene of the simulated home headless with a scripted (or recorded) VR\n"
          "operator driving the control core; writes log.csv, measures.json, topdown.png and\n"
          "gui.png to DIR (default ./host_sim_out), and the GUI at each event that matters to\n"
-         "DIR/events/ (--video adds run.mp4, the top-down view beside the GUI at N frames per\n"
+         "DIR/events/ (--participant N: a person drawn from the operator population drives\n"
+         "the scripted plan; --video adds run.mp4, the top-down view beside the GUI at N frames "
+         "per\n"
          "simulated second, default 25). With no arguments: the default scene\n"
          "with its sequential operator. --seconds caps the run, at most 86400 s (a recording\n"
          "runs to its last t + 1 s; its t must stay within that cap too; a row with dropout=1\n"
@@ -330,9 +333,9 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       continue;
     }
     static const std::vector<std::string> kValued{
-        "--scene",  "--operator", "--seconds", "--seed", "--out",   "--profile",      "--param",
-        "--params", "--serve",    "--domain",  "--dds",  "--clock", "--idle-timeout", "--camera",
-        "--video-fps"};
+        "--scene",        "--operator", "--seconds",   "--seed",       "--out", "--profile",
+        "--param",        "--params",   "--serve",     "--domain",     "--dds", "--clock",
+        "--idle-timeout", "--camera",   "--video-fps", "--participant"};
     if (!contains(kValued, a)) {
       return fail("unknown argument '" + a + "' (try --help)");
     }
@@ -399,6 +402,12 @@ CliParse parse_cli(const std::vector<std::string>& args) {
         return fail("--camera wants pictures per second in [0, 30], got '" + v + "'");
       }
       p.options.camera_hz = hz;
+    } else if (a == "--participant") {
+      std::uint32_t n = 0;
+      if (!parse_seed(v, n)) {
+        return fail("--participant wants an integer in [0, 4294967295], got '" + v + "'");
+      }
+      p.options.participant = n;
     } else if (a == "--video-fps") {
       std::uint32_t fps = 0;
       if (!parse_seed(v, fps) || fps < 1U || fps > 60U) {
@@ -411,6 +420,9 @@ CliParse parse_cli(const std::vector<std::string>& args) {
       }
       p.options.profile = v;
     }
+  }
+  if (p.options.participant >= 0 && is_csv_operator(p.options.op)) {
+    return fail("--participant draws a simulated person: not with a recorded operator");
   }
   return p;
 }

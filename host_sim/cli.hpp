@@ -30,8 +30,11 @@ struct CliOptions {
   bool lockstep = false;                ///< --clock sim (for --serve)
   double idle_timeout_s = 10.0;         ///< --idle-timeout [s] (for --serve --clock sim)
   double camera_hz = 0.0;  ///< --camera HZ: --serve ros2 publishes the top-down view (0: off)
-  bool video = false;      ///< --video: also write run.mp4 (top-down view and GUI side by side)
-  int video_fps = 25;      ///< --video-fps N: its frames per simulated second, 1..60
+  /// --participant N: a person drawn from the population drives the scripted plan
+  /// (operator_population.hpp); -1: the fixed operator named by --operator.
+  std::int64_t participant = -1;
+  bool video = false;  ///< --video: also write run.mp4 (top-down view and GUI side by side)
+  int video_fps = 25;  ///< --video-fps N: its frames per simulated second, 1..60
 };
 
 struct CliParse {

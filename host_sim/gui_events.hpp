@@ -32,8 +32,8 @@ class GuiEventDetector {
  private:
   double spacing_s_;
   std::size_t max_;
-  std::set<std::string> shown_;          // kinds on in the previous frame
-  std::map<std::string, double> last_;   // kind -> when it last fired [s]
+  std::set<std::string> shown_;         // kinds on in the previous frame
+  std::map<std::string, double> last_;  // kind -> when it last fired [s]
   bool red_seen_ = false;
   bool last_minute_seen_ = false;
   std::size_t fired_ = 0;

@@ -23,7 +23,8 @@ std::vector<GuiWarning> gui_warnings(const io::Status<double>& s, const control:
     add("tracking_lost", "CONTROLLER TRACKING LOST");
   }
   if (s.damping_active) {
-    add("base_slowed", std::string("BASE SLOWED (x").append(gui_number(p.damping_alpha)).append(")"));
+    add("base_slowed",
+        std::string("BASE SLOWED (x").append(gui_number(p.damping_alpha)).append(")"));
   }
   if ((l & io::kLimitHeadPan) != 0U) {
     add("head_pan_limit", "HEAD PAN LIMIT");

@@ -178,7 +178,23 @@ class ReachAction final : public Action {
       return false;
     }
     const double speed = fine_ ? ctx.style.fine_speed_mps : ctx.style.hand_speed_mps;
-    const double err = track_hand(ctx, side_, target_(ctx.obs), speed);
+    const Vec3 target = target_(ctx.obs);
+    if (!aimed_) {
+      // A person's free reach overshoots and comes back (at most 5 cm: the cost of it, not
+      // a collision course); a fine reach near an object does not.
+      aimed_ = true;
+      if (!fine_ && ctx.style.overshoot > 0.0) {
+        past_ = clamp_norm(
+            ctx.style.overshoot * (target - ctx.plant().gripper_pose(side_).translation), 0.05);
+      }
+    }
+    if (past_.squaredNorm() > 0.0) {
+      if (track_hand(ctx, side_, target + past_, speed) < 2.0 * ctx.style.reach_tolerance_m) {
+        past_ = Vec3::Zero();  // there, past the target: now back to it
+      }
+      return false;
+    }
+    const double err = track_hand(ctx, side_, target, speed);
     return err < ctx.style.reach_tolerance_m && ctx.plant().gripper_speed(side_) < 0.03;
   }
   std::string describe() const override {
@@ -191,6 +207,8 @@ class ReachAction final : public Action {
   bool fine_;
   ClutchAction clutch_;
   StallRecovery recovery_;
+  bool aimed_ = false;
+  Vec3 past_ = Vec3::Zero();  // the overshoot still to make [m, world]
 };
 
 class RotateAction final : public Action {

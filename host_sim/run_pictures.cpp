@@ -66,8 +66,8 @@ std::string RunPictures::after_step(const Simulation& sim) {
       return err;
     }
     char row[192];
-    std::snprintf(row, sizeof row, "%zu,%.3f,%u,%s,%s\n", first + i, sim.t_s(),
-                  sim.status().tick, kinds[i].c_str(), name);
+    std::snprintf(row, sizeof row, "%zu,%.3f,%u,%s,%s\n", first + i, sim.t_s(), sim.status().tick,
+                  kinds[i].c_str(), name);
     index_ += row;
   }
   if (!video_.is_open()) {

@@ -4,6 +4,7 @@
 
 #include "firmware/control/control_param_text.hpp"
 #include "firmware/measures/measure_table.hpp"
+#include "host_sim/operator_population.hpp"
 
 namespace teleop::host_sim {
 
@@ -34,6 +35,10 @@ std::string measures_json(const Simulation& sim, const RunInfo& info) {
   j += "  \"operator\": " + quoted(info.op) + ",\n";
   j += "  \"profile\": " + quoted(info.profile) + ",\n";
   j += "  \"seed\": " + std::to_string(info.seed) + ",\n";
+  if (info.participant >= 0) {
+    j += "  \"participant\": " + std::to_string(info.participant) + ",\n";
+    j += "  \"person\": {\n" + participant_json(info.participant_style) + "  },\n";
+  }
   j += "  \"params\": {\n";
   const control::ControlParams& params = sim.controller().params();
   for (std::size_t i = 0; i < control::kControlParamTable.size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "host_sim/scripted_operator.hpp"
 #include "host_sim/simulation.hpp"
 
 namespace teleop::host_sim {
@@ -14,6 +15,8 @@ struct RunInfo {
   std::string op;
   std::string profile;
   std::uint32_t seed = 1;
+  std::int64_t participant = -1;      ///< the population's person, or -1 (a fixed operator)
+  OperatorStyle participant_style{};  ///< that person (when participant >= 0)
 };
 
 /// measures.json as a string (stable key order, fixed precision).

@@ -9,7 +9,27 @@ namespace teleop::host_sim {
 
 namespace {
 using Mat3 = math::Mat3<double>;
+constexpr double kTwoPi = 6.283185307179586;
 }  // namespace
+
+double uniform(std::mt19937& rng) {
+  // From the generator's raw 32 bits (fully specified), not a std:: distribution, whose
+  // algorithm differs between standard libraries: a person is the same person everywhere.
+  return (static_cast<double>(rng()) + 0.5) / 4294967296.0;
+}
+
+Vec3 ScriptedOperator::tremor(std::size_t side, double t_s) const {
+  const OperatorStyle& st = ctx_->style;
+  if (st.tremor_m <= 0.0) {
+    return Vec3::Zero();
+  }
+  // Each axis a sine at the tremor frequency with its own phase, and a slower beat, so the
+  // hand traces a small wandering ellipse rather than a line.
+  const std::array<double, 3>& ph = tremor_phase_[side];
+  const double w = kTwoPi * st.tremor_hz * t_s;
+  return st.tremor_m *
+         Vec3(std::sin(w + ph[0]), std::sin(1.07 * w + ph[1]), std::sin(0.93 * w + ph[2]));
+}
 
 ScriptedOperator::ScriptedOperator(Plan plan, Strategy strategy, std::uint32_t seed,
                                    OperatorStyle style)
@@ -17,6 +37,13 @@ ScriptedOperator::ScriptedOperator(Plan plan, Strategy strategy, std::uint32_t s
   ctx_->style = style;
   ctx_->strategy = strategy;
   ctx_->rng.seed(seed);
+  if (style.tremor_m > 0.0) {
+    for (auto& hand : tremor_phase_) {
+      for (double& p : hand) {
+        p = kTwoPi * uniform(ctx_->rng);
+      }
+    }
+  }
   // Controllers held in front of the chest, as a person starts.
   ctx_->hands[robots::kLeft].position_stage = Vec3(-0.2, 1.1, -0.35);
   ctx_->hands[robots::kRight].position_stage = Vec3(0.2, 1.1, -0.35);
@@ -72,11 +99,25 @@ void ScriptedOperator::sample(const Observation& obs, io::OperatorInput<double>&
     tr.engaged = eng;
   }
 
-  if (phase_ < plan_.size()) {
+  const OperatorStyle& st = ctx.style;
+  // A distraction: the person stops (hands still, nothing pressed) for a while. Drawn only
+  // for a person who has them, so the fixed operators' random stream is unchanged.
+  if (st.distraction_per_min > 0.0 && obs.t_s >= distracted_until_s_ &&
+      uniform(ctx.rng) < st.distraction_per_min / 60.0 * ctx.dt_s) {
+    distracted_until_s_ = obs.t_s + st.distraction_s * (0.5 + uniform(ctx.rng));
+  }
+  const bool distracted = obs.t_s < distracted_until_s_;
+  if (phase_ < plan_.size() && !distracted) {
     Phase& phase = plan_[phase_];
     if (done_.size() != phase.size()) {
       done_.assign(phase.size(), false);
       started_s_.assign(phase.size(), -1.0);
+      phase_drawn_ = false;
+    }
+    if (!phase_drawn_) {
+      phase_coordinated_ =
+          st.overlap < 0.0 ? strategy_ == Strategy::kCoordinated : uniform(ctx.rng) < st.overlap;
+      phase_drawn_ = true;
     }
     for (std::size_t i = 0; i < phase.size(); ++i) {
       if (done_[i]) {
@@ -85,12 +126,15 @@ void ScriptedOperator::sample(const Observation& obs, io::OperatorInput<double>&
       if (started_s_[i] < 0.0) {
         started_s_[i] = obs.t_s;
       }
-      done_[i] = phase[i]->step(ctx);
-      if (!done_[i] && obs.t_s - started_s_[i] > ctx.style.action_timeout_s) {
+      // A person takes a moment to start each step (the reaction time).
+      if (obs.t_s - started_s_[i] >= st.reaction_s) {
+        done_[i] = phase[i]->step(ctx);
+      }
+      if (!done_[i] && obs.t_s - started_s_[i] > st.action_timeout_s) {
         done_[i] = true;
         ++ctx.timeouts;
       }
-      if (strategy_ == Strategy::kSequential) {
+      if (!phase_coordinated_) {
         break;  // one thing at a time
       }
     }
@@ -100,7 +144,7 @@ void ScriptedOperator::sample(const Observation& obs, io::OperatorInput<double>&
     }
   }
   // A coordinating operator keeps watching what it last looked at.
-  if (strategy_ == Strategy::kCoordinated && ctx.gaze) {
+  if (phase_coordinated_ && ctx.gaze && !distracted) {
     look_toward_target(ctx, ctx.gaze(obs));
   }
 
@@ -120,7 +164,7 @@ void ScriptedOperator::sample(const Observation& obs, io::OperatorInput<double>&
   for (std::size_t s = 0; s < 2; ++s) {
     const HandRig& h = ctx.hands[s];
     io::ControllerInput<double>& ci = in.hands[s];
-    ci.pose.pose = math::to_msg(Pose3{h.rotation_stage, h.position_stage});
+    ci.pose.pose = math::to_msg(Pose3{h.rotation_stage, h.position_stage + tremor(s, obs.t_s)});
     ci.pose.tracked = true;
     ci.grip = h.grip ? 1.0 : 0.0;
     ci.trigger = h.trigger ? 1.0 : 0.0;

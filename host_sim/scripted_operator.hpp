@@ -7,6 +7,7 @@
 // watching would see (the robot, the objects, the GUI frame) and produces only what a VR
 // rig produces: headset and controller poses in the OpenXR stage frame, buttons, pads.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -48,6 +49,18 @@ struct OperatorStyle {
   double drive_tolerance_m = 0.03;    ///< base position tolerance [m]
   double drive_tolerance_rad = 0.02;  ///< base yaw tolerance [rad]
   double action_timeout_s = 60.0;     ///< give up on an action after this [s]
+
+  // What a person varies in (operator_population.hpp draws them); the defaults are the
+  // two fixed scripted operators: no tremor, no overshoot, no delay, no distraction.
+  double tremor_m = 0.0;    ///< physiological tremor amplitude of each hand [m]
+  double tremor_hz = 9.0;   ///< its frequency [Hz]
+  double overshoot = 0.0;   ///< a free reach first aims this share past the target
+  double reaction_s = 0.0;  ///< delay before each action starts [s]
+  /// Share of phases run with their actions together (0 sequential ... 1 coordinated);
+  /// negative: the Strategy decides every phase.
+  double overlap = -1.0;
+  double distraction_per_min = 0.0;  ///< how often the person stops to attend elsewhere
+  double distraction_s = 2.0;        ///< mean length of such a pause [s]
 };
 
 // Action builders. `side` is robots::kLeft or kRight.
@@ -72,6 +85,9 @@ TargetFn point(const Vec3& world);
 /// The object's grasp point (handle `handle`, or its centre) plus a world offset [m].
 TargetFn object_point(std::string name, const Vec3& offset = Vec3::Zero(), std::size_t handle = 0);
 
+/// A uniform draw in (0, 1) from the raw generator (the same on every standard library).
+double uniform(std::mt19937& rng);
+
 class ScriptedOperator final : public Operator {
  public:
   ScriptedOperator(Plan plan, Strategy strategy, std::uint32_t seed, OperatorStyle style = {});
@@ -84,6 +100,8 @@ class ScriptedOperator final : public Operator {
   std::string current() const;
 
  private:
+  Vec3 tremor(std::size_t side, double t_s) const;
+
   std::unique_ptr<OperatorContext> ctx_;
   Plan plan_;
   Strategy strategy_;
@@ -91,6 +109,10 @@ class ScriptedOperator final : public Operator {
   std::vector<bool> done_;
   std::vector<double> started_s_;
   std::uint32_t last_frame_ = 0;
+  bool phase_coordinated_ = false;  // this phase's actions run together
+  bool phase_drawn_ = false;
+  double distracted_until_s_ = -1.0;
+  std::array<std::array<double, 3>, 2> tremor_phase_{};
 };
 
 }  // namespace teleop::host_sim

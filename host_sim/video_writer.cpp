@@ -19,7 +19,8 @@ namespace {
 std::string av_error(const std::string& path, const char* what, int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {};
   av_strerror(code, buf, sizeof buf);
-  return output_error(path, what == nullptr ? std::string(buf) : std::string(what).append(": ").append(buf));
+  return output_error(
+      path, what == nullptr ? std::string(buf) : std::string(what).append(": ").append(buf));
 }
 }  // namespace
 

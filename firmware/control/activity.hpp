@@ -30,8 +30,13 @@ struct ActivityParams {
   /// Torso: measured lift farther than this from the command means it is still travelling
   /// to the operator's last target [m].
   S torso_tracking_m = math::from_double<S>(0.002);
-  /// Arm: any joint command of an engaged arm moving faster than this [rad/s].
+  /// Arm: any joint command of an engaged arm moving faster than this [rad/s], its rate
+  /// low-passed over `arm_rate_time_constant_s` (ArmActivityMeter).
   S arm_joint_rate_radps = math::from_double<S>(0.05);
+  /// The hand arrives at the rig's rate (90 Hz), so the command moves in steps a few ticks
+  /// apart, and a still hand trembles (8-12 Hz); a first-order low-pass of this time
+  /// constant [s] judges the arm's motion at a person's scale instead of a tick's.
+  S arm_rate_time_constant_s = math::from_double<S>(0.05);
   /// Base: commanded planar speed above this [m/s].
   S base_speed_mps = math::from_double<S>(0.005);
   /// Base: commanded yaw rate magnitude above this [rad/s].
@@ -47,6 +52,9 @@ struct ActivityThresholds {
   S arm_step_rad = S(0);         ///< per-tick joint command change [rad]
   S base_speed_sq_m2ps2 = S(0);  ///< squared planar speed [m^2/s^2] (no sqrt per tick)
   S base_yaw_rate_radps = S(0);  ///< [rad/s]
+  S arm_rate_radps = S(0);       ///< the low-passed joint rate threshold [rad/s]
+  S arm_rate_alpha = S(1);       ///< the low-pass's gain per tick, T / (tau + T)
+  S inverse_period_hz = S(0);    ///< 1 / T [1/s]
 };
 
 /// Per-tick thresholds for a loop of period `period_s` [s] (> 0).
@@ -60,6 +68,9 @@ constexpr ActivityThresholds<S> make_activity_thresholds(const ActivityParams<S>
   t.arm_step_rad = p.arm_joint_rate_radps * period_s;
   t.base_speed_sq_m2ps2 = p.base_speed_mps * p.base_speed_mps;
   t.base_yaw_rate_radps = p.base_yaw_rate_radps;
+  t.arm_rate_radps = p.arm_joint_rate_radps;
+  t.arm_rate_alpha = period_s / (p.arm_rate_time_constant_s + period_s);
+  t.inverse_period_hz = S(1) / period_s;
   return t;
 }
 
@@ -118,5 +129,48 @@ constexpr std::uint32_t active_flags(const io::Command<S>& previous, const io::C
   }
   return bits;
 }
+
+}  // namespace teleop::control
+
+namespace teleop::control {
+
+/// active_flags() with the arms judged on their low-passed joint rates: an engaged arm is
+/// active when some joint's rate, filtered over ActivityParams::arm_rate_time_constant_s,
+/// exceeds arm_joint_rate_radps, or its gripper command changed. The head, torso and base
+/// bits are active_flags()'s. Fixed memory: one filtered rate per joint.
+template <class S>
+class ArmActivityMeter {
+ public:
+  explicit constexpr ArmActivityMeter(const ActivityThresholds<S>& t) noexcept : t_(t) {}
+
+  /// The io::ActiveFlag bits of this tick (arguments as active_flags()).
+  constexpr std::uint32_t step(const io::Command<S>& previous, const io::Command<S>& current,
+                               const std::array<bool, 2>& engaged, S torso_measured_m) noexcept {
+    constexpr std::array<std::uint32_t, 2> kArmBits{io::kActiveLeftArm, io::kActiveRightArm};
+    std::uint32_t bits = active_flags(previous, current, engaged, torso_measured_m, t_) &
+                         ~(kArmBits[0] | kArmBits[1]);
+    for (std::size_t side = 0; side < 2; ++side) {
+      bool moved = current.gripper_closed[side] != previous.gripper_closed[side];
+      for (std::size_t j = 0; j < io::kArmJoints; ++j) {
+        const S rate =
+            (current.arm_q_rad[side][j] - previous.arm_q_rad[side][j]) * t_.inverse_period_hz;
+        S& r = rate_[side][j];
+        r += t_.arm_rate_alpha * (rate - r);
+        moved = moved || moved_more_than(r, S(0), t_.arm_rate_radps);
+      }
+      if (engaged[side] && moved) {
+        bits |= kArmBits[side];
+      }
+    }
+    return bits;
+  }
+
+  /// Forgets the filtered rates (a resync: the next command starts from rest).
+  constexpr void reset() noexcept { rate_ = {}; }
+
+ private:
+  ActivityThresholds<S> t_;
+  std::array<std::array<S, io::kArmJoints>, 2> rate_{};
+};
 
 }  // namespace teleop::control

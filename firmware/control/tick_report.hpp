@@ -69,7 +69,10 @@ class TickReport {
   }
 
   /// The first tick's previous command: the measured state, so nothing counts as moved.
-  void reset(const io::Command<S>& previous) noexcept { prev_command_ = previous; }
+  void reset(const io::Command<S>& previous) noexcept {
+    prev_command_ = previous;
+    activity_.reset();
+  }
 
   Output<S> assemble(std::uint32_t tick, const TickFacts<S>& f, const MappedInput<S>& m,
                      const io::RobotState<S>& state) noexcept {
@@ -115,7 +118,7 @@ class TickReport {
     io::TickRecord<S>& r = out.record;
     r.tick = tick;
     r.command = c;
-    r.active = active_flags(prev_command_, c, r.engaged, state.torso_lift_m, activity_);
+    r.active = activity_.step(prev_command_, c, r.engaged, state.torso_lift_m);
     r.hand_speed_mps = speeds_.step(m.hands, f.new_sample);
     r.damping_active = f.damping;
     r.min_obstacle_m = mm.min_distance_m;
@@ -160,7 +163,7 @@ class TickReport {
   }
 
   MiniMapBuilder<S> minimap_;
-  ActivityThresholds<S> activity_;
+  ArmActivityMeter<S> activity_;
   HandSpeedMeter<S> speeds_;
   Countdown<S> countdown_;
   S torso_lo_, torso_range_;

@@ -28,11 +28,11 @@ struct Measures {
   double any_active_s = 0.0;  ///< at least one component
 
   // Coordinated time [s]: both members of the pair active in the same tick.
-  double head_arm_s = 0.0;     ///< head and (left or right arm)
-  double head_base_s = 0.0;    ///< head and base
-  double torso_arm_s = 0.0;    ///< torso and (left or right arm)
-  double base_arm_s = 0.0;     ///< base and (left or right arm)
-  double bimanual_s = 0.0;     ///< left and right arm
+  double head_arm_s = 0.0;   ///< head and (left or right arm)
+  double head_base_s = 0.0;  ///< head and base
+  double torso_arm_s = 0.0;  ///< torso and (left or right arm)
+  double base_arm_s = 0.0;   ///< base and (left or right arm)
+  double bimanual_s = 0.0;   ///< left and right arm
   /// The paper's coordinated control: the mean of head-arm, torso-arm and base-arm.
   double coordinated_s = 0.0;
   double coordinated_any_pair_s = 0.0;  ///< in at least one of the four pairs above
@@ -62,9 +62,9 @@ struct Measures {
   std::uint32_t right_arm_length_limit_episodes = 0;
   std::uint32_t arm_length_limit_episodes = 0;  ///< either arm
   double arm_length_limit_per_min = 0.0;        ///< arm_length_limit_episodes per minute of run
-  double head_pan_limit_s = 0.0;          ///< kLimitHeadPan
-  std::uint32_t head_pan_limit_episodes = 0;  ///< how often, as the arm-length episodes
-  double head_tilt_limit_s = 0.0;         ///< kLimitHeadTilt
+  double head_pan_limit_s = 0.0;                ///< kLimitHeadPan
+  std::uint32_t head_pan_limit_episodes = 0;    ///< how often, as the arm-length episodes
+  double head_tilt_limit_s = 0.0;               ///< kLimitHeadTilt
 
   double damping_s = 0.0;     ///< base speed scaled by alpha
   double input_lost_s = 0.0;  ///< kInputLost raised

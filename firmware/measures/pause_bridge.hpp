@@ -5,8 +5,9 @@
 // io::ActiveFlag bits by at most `kCapacity` ticks and fills every gap of a component that
 // is shorter than the minimum pause and lies between two of its active ticks; the bits it
 // releases are final. A sixth bit, "any component", is filled the same way, so that
-// switching from one component to another within the minimum pause is not a pause either. Gaps at the start of a run (before the first activity) or cut by its
-// end are not filled: nothing says the operator was still in control there.
+// switching from one component to another within the minimum pause is not a pause either. Gaps at
+// the start of a run (before the first activity) or cut by its end are not filled: nothing says the
+// operator was still in control there.
 
 #include <array>
 #include <cstddef>
@@ -18,7 +19,7 @@ namespace teleop::measures {
 template <std::size_t kCapacity>
 class PauseBridge {
  public:
-  static constexpr std::size_t kBits = 6;  ///< kActiveHead ... kActiveBase (bits 0-4), kAny
+  static constexpr std::size_t kBits = 6;        ///< kActiveHead ... kActiveBase (bits 0-4), kAny
   static constexpr std::uint8_t kAny = 1U << 5;  ///< set on push when any of bits 0-4 is
 
   /// `max_gap_ticks`: the longest gap that is filled (clamped to the capacity); 0 disables.
@@ -94,7 +95,8 @@ class PauseBridge {
 /// the minimum pause continues the episode before it. Causal: nothing is delayed.
 class EpisodeCounter {
  public:
-  explicit constexpr EpisodeCounter(std::uint32_t max_gap_ticks) noexcept : max_gap_(max_gap_ticks) {}
+  explicit constexpr EpisodeCounter(std::uint32_t max_gap_ticks) noexcept
+      : max_gap_(max_gap_ticks) {}
 
   constexpr void add(bool raised) noexcept {
     if (raised) {

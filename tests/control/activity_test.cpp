@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace teleop::control {
 namespace {
 
@@ -124,6 +126,67 @@ TEST(Activity, FloatInstantiation_MatchesDouble) {
   c.base.wz_radps = 0.005F;         // below 0.01 rad/s
   const auto t = make_activity_thresholds(ActivityParams<float>{}, 0.002F);
   EXPECT_EQ(active_flags(prev, c, {false, false}, 0.0F, t), io::kActiveHead);
+}
+
+// --- ArmActivityMeter: the arms at a person's scale -----------------------------------
+
+/// Ticks of an engaged right arm whose joint 3 follows `q_of_tick`, with the hand arriving
+/// at 90 Hz (the command holds between rig samples, as the core's does); returns how many
+/// ticks were active.
+template <class F>
+int active_ticks(int ticks, F q_of_tick) {
+  ArmActivityMeter<double> meter(thresholds());
+  Cmd prev;
+  int active = 0;
+  for (int k = 0; k < ticks; ++k) {
+    Cmd cur = prev;
+    const int frame = static_cast<int>(k * kPeriodS * 90.0);
+    cur.arm_q_rad[1][2] = q_of_tick(static_cast<int>(frame / (90.0 * kPeriodS)));
+    const std::uint32_t b = meter.step(prev, cur, {false, true}, 0.0);
+    active += (b & io::kActiveRightArm) != 0 ? 1 : 0;
+    prev = cur;
+  }
+  return active;
+}
+
+TEST(ArmActivity, StillHandTrembling_IsNotActive) {
+  // GIVEN 2 s of a 10 Hz tremor of 0.3 mrad on a joint (0.3 mm at a 1 m lever), in 90 Hz
+  // steps: tick by tick each step reads as 0.1 rad/s and more
+  const int n =
+      active_ticks(1000, [](int k) { return 3e-4 * std::sin(6.283 * 10.0 * k * kPeriodS); });
+  // THEN the low-passed rate stays under the threshold: never active
+  EXPECT_EQ(n, 0);
+  Cmd a;
+  Cmd b;
+  b.arm_q_rad[1][2] = 3e-4 * std::sin(6.283 * 10.0 * 0.011);
+  EXPECT_NE(flags(a, b, {false, true}) & io::kActiveRightArm, 0U);  // the tick-level answer
+}
+
+TEST(ArmActivity, DeliberateMotionInRigSteps_IsActiveThroughout) {
+  // GIVEN a joint moving at 0.2 rad/s for 1 s, in 90 Hz steps (zero change on most ticks)
+  const int n = active_ticks(500, [](int k) { return 0.2 * k * kPeriodS; });
+  // THEN active from the second rig sample on (the filter's rise, 12 ticks) to the end
+  EXPECT_EQ(n, 488);
+}
+
+TEST(ArmActivity, PausedArmNeverActive_GripperChangeAlwaysIs) {
+  ArmActivityMeter<double> meter(thresholds());
+  Cmd prev;
+  Cmd cur = prev;
+  cur.arm_q_rad[0][0] = 0.01;  // 5 rad/s for a tick: far above the threshold
+  EXPECT_EQ(meter.step(prev, cur, {false, false}, 0.0) & io::kActiveLeftArm, 0U);
+  Cmd grip = cur;
+  grip.gripper_closed[0] = true;
+  EXPECT_NE(meter.step(cur, grip, {true, false}, 0.0) & io::kActiveLeftArm, 0U);
+}
+
+TEST(ArmActivity, OtherComponentsAreActiveFlagsOwn) {
+  ArmActivityMeter<double> meter(thresholds());
+  Cmd prev;
+  Cmd cur = prev;
+  cur.head_pan_tilt_rad[0] = 0.01;
+  cur.base.vx_mps = 0.1;
+  EXPECT_EQ(meter.step(prev, cur, {false, false}, 0.0), io::kActiveHead | io::kActiveBase);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ teleop_add_test(test_host_sim SOURCES
   guard_test.cpp
   gui_events_test.cpp
   video_writer_test.cpp
+  population_test.cpp
   LIBS teleop_host_sim)
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES

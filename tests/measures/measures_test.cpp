@@ -67,10 +67,10 @@ TEST(Measures, AllActive_EveryActivationAndPairEqualsRunTime) {
   }
   const Measures m = acc.result();
   EXPECT_DOUBLE_EQ(m.run_s, 2.5);
-  for (double v : {m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s,
-                   m.any_arm_active_s, m.base_active_s, m.any_active_s, m.head_arm_s, m.head_base_s,
-                   m.torso_arm_s, m.base_arm_s, m.bimanual_s, m.coordinated_s,
-                   m.coordinated_any_pair_s}) {
+  for (double v :
+       {m.head_active_s, m.torso_active_s, m.left_arm_active_s, m.right_arm_active_s,
+        m.any_arm_active_s, m.base_active_s, m.any_active_s, m.head_arm_s, m.head_base_s,
+        m.torso_arm_s, m.base_arm_s, m.bimanual_s, m.coordinated_s, m.coordinated_any_pair_s}) {
     EXPECT_DOUBLE_EQ(v, 2.5);
   }
   EXPECT_EQ(m.discontinuation_s, 0.0);
