@@ -128,7 +128,7 @@ int run_program(const std::vector<std::string>& args, std::ostream& out, std::os
     return 2;
   }
   const std::string scene_name = o.scene.empty() ? default_scene_name() : o.scene;
-  const Scene& scene = *find_scene(scene_name);
+  const Scene& scene = *find_scene(scene_name, o.profile);
 
   std::unique_ptr<Operator> op;
   double seconds = o.seconds;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "host_sim/objects.hpp"
+#include "host_sim/scene_fit.hpp"
 #include "host_sim/scene_layout.hpp"
 #include "host_sim/scripted_operator.hpp"
 
@@ -36,15 +37,16 @@ struct Scene {
 /// Names of the scripted operators every scene offers.
 std::vector<std::string> scripted_operator_names();
 
-/// Every scene, curriculum first, in the paper's order.
-const std::vector<Scene>& all_scenes();
-/// The scene named `name`, or nullptr.
-const Scene* find_scene(const std::string& name);
+/// Every scene, curriculum first, in the paper's order, laid out for `profile` (G1 has its
+/// own placements, scene_fit.hpp; every other profile TIAGo's).
+const std::vector<Scene>& all_scenes(const std::string& profile = "tiago");
+/// The scene named `name` laid out for `profile`, or nullptr.
+const Scene* find_scene(const std::string& name, const std::string& profile = "tiago");
 /// The scene `host_sim` runs with no arguments.
 const char* default_scene_name();
 
 // The two halves of the registry (scenes_curriculum.cpp, scenes_tasks.cpp).
-void add_curriculum_scenes(std::vector<Scene>& out);
-void add_task_scenes(std::vector<Scene>& out);
+void add_curriculum_scenes(const SceneFit& fit, std::vector<Scene>& out);
+void add_task_scenes(const SceneFit& fit, std::vector<Scene>& out);
 
 }  // namespace teleop::host_sim

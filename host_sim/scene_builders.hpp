@@ -147,4 +147,16 @@ Phase phase(A&&... actions) {
   return p;
 }
 
+/// A phase that first steps the torso to `lift_m`, then does `actions`; on a robot without
+/// a lift (G1) just the actions: its plans place things where its fixed shoulders reach.
+template <class... A>
+Phase with_torso(const SceneFit& fit, double lift_m, A&&... actions) {
+  Phase p;
+  if (fit.has_lift()) {
+    p.push_back(torso(lift_m));
+  }
+  (p.push_back(std::forward<A>(actions)), ...);
+  return p;
+}
+
 }  // namespace teleop::host_sim::build

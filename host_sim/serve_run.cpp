@@ -156,7 +156,7 @@ std::unique_ptr<ServeBus> make_bus(const std::string& robot, const dds::BusConfi
 }  // namespace
 
 int run_serve(const ServeOptions& o, std::ostream& out, std::ostream& err) {
-  const Scene* scene = find_scene(o.scene.empty() ? default_scene_name() : o.scene);
+  const Scene* scene = find_scene(o.scene.empty() ? default_scene_name() : o.scene, o.profile);
   if (scene == nullptr) {
     err << "host_sim: unknown scene '" << o.scene << "'\n";
     return 2;

@@ -105,7 +105,7 @@ class SimRobot final : public SimRobotView {
 
 std::unique_ptr<SimRobotView> make_sim_robot(const SimRobotOptions& o, std::string& error) {
   const host_sim::Scene* scene =
-      host_sim::find_scene(o.scene.empty() ? host_sim::default_scene_name() : o.scene);
+      host_sim::find_scene(o.scene.empty() ? host_sim::default_scene_name() : o.scene, o.profile);
   if (scene == nullptr) {
     error = "unknown scene '" + o.scene + "' (host_sim --list shows them)";
     return nullptr;
