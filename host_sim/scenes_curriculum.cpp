@@ -235,26 +235,28 @@ Scene base_arm(const SceneFit& f) {
   s.description = "find a cup on a side table and carry it through a narrow door to another table";
   s.success_text = "the cup rests on table_b, beyond the door";
   s.layout.room = {{1.8, 0.0}, {2.6, 1.8}};
-  // Both tables 0.11 m nearer the stops for G1 (near edges 0.36 m from the base centre).
-  const double t = table_m(f);
-  s.layout.furniture.push_back(table("table_a", 0.0, f.pick(1.05, 0.86), 0.45, 0.3, t));
+  // G1: both tables nearer, their near edges 0.375 m beyond the stops, so that it drives
+  // until the LiDAR guard holds its footprint 0.1 m off (about 0.39 m); they stand at 1.0 m,
+  // where its hands reach 0.41 m ahead: the cup 2 cm inside the edge.
+  const double t = f.pick(0.55, 1.0);
+  s.layout.furniture.push_back(table("table_a", 0.0, f.pick(1.05, 0.875), 0.45, 0.3, t));
   s.layout.furniture.push_back({"door_north", {{2.2, 1.175}, {0.08, 0.625}}, 2.0, {}});
   s.layout.furniture.push_back({"door_south", {{2.2, -1.175}, {0.08, 0.625}}, 2.0, {}});
-  s.layout.furniture.push_back(table("table_b", f.pick(3.85, 3.76), 0.0, 0.3, 0.5, t));
+  s.layout.furniture.push_back(table("table_b", f.pick(3.85, 3.775), 0.0, 0.3, 0.5, t));
   s.layout.torso_lift_m = 0.1;
-  s.layout.objects.push_back(item("cup", f.pick(0.25, 0.20), f.pick(0.86, 0.59), t, 0.035, 0.05));
+  s.layout.objects.push_back(item("cup", f.pick(0.25, 0.15), f.pick(0.86, 0.595), t, 0.035, 0.05));
   s.max_seconds = 150.0;
   s.success = [](const SceneView& v) { return where_is(v, "cup", "table_b"); };
   const Vec3 tuck = f.pick(Vec3(0.45, -0.15, 0.75), Vec3(0.30, -0.18, 1.0));
-  const double to_x = f.pick(3.70, 3.48);
-  s.plan = [tuck, to_x, t] {
+  const Vec2d to{f.pick(3.70, 3.495), f.pick(-0.2, -0.15)};
+  s.plan = [tuck, to, t] {
     Plan p;
     // Search: turn toward the side table while looking for the cup.
     p.push_back(phase(look_at(object_point("cup")), drive(0.0, 0.2, M_PI / 2.0)));
     pick(p, kR, "cup", 0.10);
     p.push_back(phase(reach(kR, in_base(tuck.x(), tuck.y(), tuck.z())), drive(0.9, 0.0, 0.0)));
-    p.push_back(phase(look_at(point(Vec3(to_x, -0.2, 0.6))), drive(3.1, 0.0, 0.0)));
-    place(p, kR, "cup", Vec3(to_x, -0.2, t + 0.07), 0.08);
+    p.push_back(phase(look_at(point(Vec3(to.x, to.y, 0.6))), drive(3.1, 0.0, 0.0)));
+    place(p, kR, "cup", Vec3(to.x, to.y, t + 0.07), 0.08);
     p.push_back(phase(pause_arm(kR)));
     return p;
   };
@@ -280,11 +282,12 @@ Scene head_torso_base_arm(const SceneFit& f) {
     return where_is(v, "box", "shelf") && b->support_level == 1;
   };
   const Vec3 tuck = f.pick(Vec3(0.45, -0.2, 0.62), Vec3(0.30, -0.2, 1.0));
-  // G1 first backs away from its table (0.03 m from its footprint), then stops 0.34 m from
-  // the shelf (TIAGo 0.55 m) and places 0.38 m ahead.
+  // G1 first backs away from its table (0.03 m from its footprint), then drives to 0.375 m
+  // from the shelf, until the LiDAR guard holds its footprint 0.1 m off (TIAGo stops at
+  // 0.55 m), and places 0.41 m ahead.
   const Vec2d via{f.pick(0.0, -0.1), 0.9};
-  const double stop_y = f.pick(1.55, 1.76);
-  const Vec2d to{f.pick(0.70, 0.68), f.pick(2.17, 2.14)};
+  const double stop_y = f.pick(1.55, 1.725);
+  const Vec2d to{f.pick(0.70, 0.65), f.pick(2.17, 2.12)};
   s.plan = [f, tuck, via, stop_y, to] {
     Plan p;
     pick(p, kR, "box", 0.10);

@@ -62,10 +62,11 @@ Scene object_organization(const SceneFit& f) {
   s.success_text = "all four objects are in organiser pockets";
   SceneLayout& l = s.layout;
   l.room = {{1.5, 0.2}, {2.5, 2.3}};
-  // G1: both tables 0.12 m nearer (near edges 0.33 m from where it stands) and within its
-  // fixed shoulders' reach, 0.10 m apart in height.
-  const double high = f.pick(0.72, 0.90);
-  const double low = f.pick(0.45, 0.80);
+  // G1: the high table 0.12 m nearer (near edge 0.33 m from where it starts), both within
+  // its fixed shoulders' reach, 0.05 m apart in height: the low one it drives up to, where
+  // the LiDAR guard holds its footprint 0.1 m off, so it reaches there 0.41 m ahead only.
+  const double high = f.pick(0.72, 1.0);
+  const double low = f.pick(0.45, 0.95);
   l.furniture.push_back(table("table_high", f.pick(0.75, 0.63), 0.0, 0.3, 0.5, high));
   l.furniture.push_back(table("table_low", -0.1, -1.55, 0.5, 0.3, low));
   l.furniture.push_back({"organiser", {{2.0, 2.45}, {0.9, 0.05}}, 1.3, {}});
@@ -78,8 +79,8 @@ Scene object_organization(const SceneFit& f) {
   l.torso_lift_m = 0.1;
   l.objects.push_back(item("spray", f.pick(0.60, 0.37), f.pick(0.25, 0.20), high, 0.03, 0.05));
   l.objects.push_back(item("brush", f.pick(0.60, 0.37), f.pick(-0.25, -0.20), high, 0.03, 0.05));
-  l.objects.push_back(item("sponge", f.pick(0.15, 0.10), f.pick(-1.33, -1.29), low, 0.03, 0.04));
-  l.objects.push_back(item("soap", f.pick(-0.35, -0.30), f.pick(-1.33, -1.29), low, 0.03, 0.04));
+  l.objects.push_back(item("sponge", f.pick(0.15, 0.05), f.pick(-1.33, -1.27), low, 0.03, 0.04));
+  l.objects.push_back(item("soap", f.pick(-0.35, -0.25), f.pick(-1.33, -1.27), low, 0.03, 0.04));
   s.max_seconds = 300.0;
   s.success = [](const SceneView& v) {
     for (const char* n : {"spray", "brush", "sponge", "soap"}) {
@@ -89,10 +90,11 @@ Scene object_organization(const SceneFit& f) {
     }
     return true;
   };
-  // G1 stops 0.35 m from the pockets (TIAGo 0.63 m) and 0.38 m from the low table's
-  // objects; it first sidesteps away from the high table, 0.03 m from its footprint.
+  // G1 stops 0.35 m from the pockets (TIAGo 0.63 m) and drives to 0.375 m from the low
+  // table, until the guard holds it (about 0.39 m); it first sidesteps away from the high
+  // table, 0.03 m from its footprint.
   const double at_wall = f.pick(1.7, 1.98);
-  const double at_low = f.pick(-0.72, -0.91);
+  const double at_low = f.pick(-0.72, -0.875);
   const double away_x = f.pick(0.0, -0.1);
   const double tuck_z = f.pick(0.85, 1.0);
   const double tuck_low_z = f.pick(0.7, 1.0);
@@ -130,16 +132,17 @@ Scene medication_preparation(const SceneFit& f) {
   s.success_text = "both bottles rest in the marked region within five minutes";
   SceneLayout& l = s.layout;
   l.room = {{0.5, 0.5}, {2.0, 2.0}};
-  // G1 (no lift): shelf levels 0.23 m apart within its reach, the shelf 0.17 m nearer, the
-  // region at the counter's near edge; it stops 0.20 m nearer the counter.
+  // G1 (no lift): shelf levels 0.23 m apart within its reach, the shelf 0.17 m nearer; the
+  // counter at 0.95 m and the region at its near edge; it drives to 0.375 m from the
+  // counter, until the LiDAR guard holds its footprint 0.1 m off, and places 0.41 m ahead.
   const double low = f.pick(0.45, 0.82);
   const double high = f.pick(0.95, 1.05);
-  const double counter = f.pick(0.75, 0.85);
+  const double counter = f.pick(0.75, 0.95);
   const double region_y = f.pick(1.87, 1.84);
   l.furniture.push_back(shelf("shelf", f.pick(0.72, 0.55), 0.0, 0.2, 0.55, {low, high}, 1.3));
   l.furniture.push_back(table("counter", 0.0, 2.05, 0.6, 0.3, counter));
   l.receptacles.push_back(
-      {"marked_region", {{0.0, region_y}, {0.3, 0.09}}, counter, f.pick(0.8, 0.90)});
+      {"marked_region", {{0.0, region_y}, {0.3, 0.09}}, counter, f.pick(0.8, 1.0)});
   l.torso_lift_m = 0.0;
   l.objects.push_back(item("pills_low", f.pick(0.58, 0.38), f.pick(-0.25, -0.20), low, 0.03, 0.06));
   l.objects.push_back(item("pills_high", f.pick(0.58, 0.38), f.pick(0.25, 0.20), high, 0.03, 0.06));
@@ -150,18 +153,19 @@ Scene medication_preparation(const SceneFit& f) {
            in(v, "pills_high", "marked_region");
   };
   const Vec3 hold = f.pick(Vec3(0.45, -0.2, 0.85), Vec3(0.30, -0.2, 1.0));
-  const double stop_y = f.pick(1.22, 1.42);
-  const double place_y = f.pick(1.87, 1.80);
-  const double place_z = f.pick(0.83, 0.93);
-  s.plan = [f, hold, stop_y, place_y, place_z] {
+  const double stop_y = f.pick(1.22, 1.375);
+  const double place_x = f.pick(0.18, 0.15);
+  const double place_y = f.pick(1.87, 1.77);
+  const double place_z = f.pick(0.83, 1.03);
+  s.plan = [f, hold, stop_y, place_x, place_y, place_z] {
     Plan p;
     pick(p, kR, "pills_low", 0.08);
     p.push_back(with_torso(f, 0.35, reach(kR, in_base(hold.x(), hold.y(), hold.z()))));
     pick(p, kL, "pills_high", 0.08);
     p.push_back(tuck(f, f.pick(1.0, 1.05)));
     p.push_back(phase(look_at(point(Vec3(0.0, 1.87, 0.8))), drive(0.0, stop_y, kHalfPi)));
-    place_both(p, "pills_high", Vec3(-0.18, place_y, place_z), "pills_low",
-               Vec3(0.18, place_y, place_z));
+    place_both(p, "pills_high", Vec3(-place_x, place_y, place_z), "pills_low",
+               Vec3(place_x, place_y, place_z));
     p.push_back(phase(pause_arm(kL), pause_arm(kR)));
     return p;
   };
@@ -221,7 +225,7 @@ Scene laundry(const SceneFit& f) {
   // G1: the sofa table 0.12 m nearer and 0.4 m higher, within its fixed shoulders' reach.
   const double sofa = f.pick(0.5, 0.90);
   l.furniture.push_back(table("sofa_table", f.pick(0.75, 0.63), 0.0, 0.3, 0.6, sofa));
-  l.furniture.push_back(table("table_high", 2.0, 1.8, 0.4, 0.3, f.pick(0.65, 0.85)));
+  l.furniture.push_back(table("table_high", 2.0, f.pick(1.8, 1.75), 0.4, 0.3, f.pick(0.65, 0.85)));
   l.torso_lift_m = 0.1;
   l.objects.push_back(item("shirt", f.pick(0.58, 0.36), f.pick(-0.40, -0.22), sofa, 0.04, 0.02));
   l.objects.push_back(item("sock", f.pick(0.52, 0.37), f.pick(-0.30, -0.32), sofa, 0.03, 0.015));
@@ -240,14 +244,16 @@ Scene laundry(const SceneFit& f) {
     }
     return in(v, "basket", "table_high");
   };
-  // The drops 0.06 m above the basket's rim; G1 carries the basket 0.38 m ahead to the
-  // high table's near edge.
+  // The drops 0.06 m above the basket's rim. G1 drives along 0.12 m off the high table's
+  // near edge (outside the LiDAR guard's 0.1 m), then up to it until the guard holds it, and
+  // puts the basket 0.41 m ahead, its centre 2 cm inside the edge.
   const Vec3 drop_r = f.pick(Vec3(0.62, -0.08, 0.72), Vec3(0.41, -0.03, 1.12));
   const Vec3 drop_l = f.pick(Vec3(0.62, 0.0, 0.72), Vec3(0.41, 0.03, 1.12));
   const Vec3 carry = f.pick(Vec3(0.45, -0.15, 0.85), Vec3(0.30, -0.15, 1.08));
   const double away_x = f.pick(0.0, -0.1);
-  const double stop_y = f.pick(1.1, 1.16);
-  const Vec3 put = f.pick(Vec3(2.15, 1.72, 0.75 + 0.08 + 0.02), Vec3(2.15, 1.54, 0.85 + 0.08 + 0.04));
+  const double stop_y = f.pick(1.1, 1.03);
+  const Vec3 put =
+      f.pick(Vec3(2.15, 1.72, 0.75 + 0.08 + 0.02), Vec3(2.15, 1.47, 0.85 + 0.08 + 0.04));
   s.plan = [f, drop_r, drop_l, carry, away_x, stop_y, put] {
     Plan p;
     pick(p, kR, "shirt", 0.15);
@@ -262,10 +268,13 @@ Scene laundry(const SceneFit& f) {
     // Carry the basket by its handle to the high table.
     pick(p, kR, "basket", 0.12);
     p.push_back(phase(reach(kR, in_base(carry.x(), carry.y(), carry.z())),
-                      drive(away_x, 1.1, kHalfPi)));
+                      drive(away_x, stop_y, kHalfPi)));
     p.push_back(phase(converse(2.0, 5.0)));
     p.push_back(with_torso(f, 0.3, look_at(point(Vec3(2.15, 1.72, 0.8))),
                            drive(2.0, stop_y, kHalfPi)));
+    if (f.g1()) {
+      p.push_back(phase(drive(2.0, 1.075, kHalfPi)));
+    }
     place(p, kR, "basket", put, 0.06);
     p.push_back(phase(pause_arm(kR)));
     return p;

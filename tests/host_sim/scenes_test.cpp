@@ -1,6 +1,7 @@
 // Every scene completes with each of its scripted operators, meets its success criterion,
 // makes none of the errors the paper counts, and the medication task finishes inside its
-// five minutes. Under the sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
+// five minutes; for both robots, each with its own layout (scene_fit.hpp). Under the
+// sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -14,19 +15,22 @@ namespace {
 using test_support::test_scale;
 
 struct Case {
+  std::string profile;
   std::string scene;
   std::string op;
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.scene << " / " << c.op;
+  *os << c.profile << " / " << c.scene << " / " << c.op;
 }
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  for (const Scene& s : all_scenes()) {
-    for (const std::string& op : scripted_operator_names()) {
-      c.push_back({s.name, op});
+  for (const char* profile : {"tiago", "g1"}) {
+    for (const Scene& s : all_scenes(profile)) {
+      for (const std::string& op : scripted_operator_names()) {
+        c.push_back({profile, s.name, op});
+      }
     }
   }
   return c;
@@ -35,7 +39,7 @@ std::vector<Case> cases() {
 class SceneRun : public testing::TestWithParam<Case> {};
 
 TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
-  const Scene& scene = *find_scene(GetParam().scene);
+  const Scene& scene = *find_scene(GetParam().scene, GetParam().profile);
   if (test_scale() < 1.0 && scene.max_seconds > 100.0) {
     GTEST_SKIP() << "long scene skipped at TELEOP_TEST_SCALE < 1";
   }
@@ -43,8 +47,8 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
       GetParam().op == "coordinated" ? Strategy::kCoordinated : Strategy::kSequential;
   auto op = std::make_unique<ScriptedOperator>(scene.plan(), st, 1);
   const ScriptedOperator* script = op.get();
-  Simulation sim(scene, make_core_controller("tiago", scene.time_limit_s), std::move(op),
-                 RunOptions{});
+  Simulation sim(scene, make_core_controller(GetParam().profile, scene.time_limit_s),
+                 std::move(op), RunOptions{});
   sim.run();
   const TaskErrors e = sim.errors();
   EXPECT_TRUE(sim.success()) << scene.success_text;
@@ -66,7 +70,9 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, SceneRun, testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<Case>& i) {
-                           return i.param.scene + "_" + i.param.op;
+                           // TIAGo's names as they were, G1's prefixed.
+                           const std::string p = i.param.profile == "tiago" ? "" : "g1_";
+                           return p + i.param.scene + "_" + i.param.op;
                          });
 
 TEST(SceneRegistry, HasTheCurriculumAndTheFourTasks_WhenListed) {
