@@ -247,8 +247,8 @@ Scene laundry(const SceneFit& f) {
   // The drops 0.06 m above the basket's rim. G1 drives along 0.12 m off the high table's
   // near edge (outside the LiDAR guard's 0.1 m), then up to it until the guard holds it, and
   // puts the basket 0.41 m ahead, its centre 2 cm inside the edge.
-  const Vec3 drop_r = f.pick(Vec3(0.62, -0.08, 0.72), Vec3(0.41, -0.03, 1.12));
-  const Vec3 drop_l = f.pick(Vec3(0.62, 0.0, 0.72), Vec3(0.41, 0.03, 1.12));
+  const Vec3 drop_r = f.pick(Vec3(0.62, -0.08, 0.72), Vec3(0.40, -0.07, 1.10));
+  const Vec3 drop_l = f.pick(Vec3(0.62, 0.0, 0.72), Vec3(0.40, 0.07, 1.10));
   const Vec3 carry = f.pick(Vec3(0.45, -0.15, 0.85), Vec3(0.30, -0.15, 1.08));
   const double away_x = f.pick(0.0, -0.1);
   const double stop_y = f.pick(1.1, 1.03);
