@@ -30,3 +30,9 @@ set_tests_properties(host_sim_exe_help PROPERTIES PASS_REGULAR_EXPRESSION "usage
 add_test(NAME host_sim_exe_writes_pictures
          COMMAND host_sim --scene unimanual_translation --seconds 0.5
                  --out ${CMAKE_CURRENT_BINARY_DIR}/host_sim_exe_pictures)
+# The real executable completing a scene on the G1 profile, in G1's own layout (~0.3 s).
+add_test(NAME host_sim_exe_g1_completes_a_scene
+         COMMAND host_sim --profile g1 --scene unimanual_translation
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/host_sim_exe_g1)
+set_tests_properties(host_sim_exe_g1_completes_a_scene PROPERTIES
+                     PASS_REGULAR_EXPRESSION "success +yes")

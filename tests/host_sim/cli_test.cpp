@@ -223,5 +223,14 @@ TEST(Cli, WritesFourOutputs_WhenRunToCompletion) {
   EXPECT_NE(j.find("\"failed_grasps\": 0"), std::string::npos);
 }
 
+TEST(Cli, RunsG1InItsOwnLayout_WhenProfileIsG1) {
+  const std::string dir = testing::TempDir() + "host_sim_cli_g1";
+  std::filesystem::remove_all(dir);
+  const AppRun r = run({"--profile", "g1", "--scene", "unimanual_translation", "--out", dir});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("profile g1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("success        yes"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace teleop::host_sim

@@ -64,6 +64,9 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
     EXPECT_TRUE(sim.status().has_time_limit);
     EXPECT_NEAR(sim.status().remaining_s, scene.time_limit_s - sim.t_s(), 0.01);
   }
+  if (GetParam().profile == "g1") {
+    EXPECT_DOUBLE_EQ(sim.measures().torso_active_s, 0.0) << "G1 has no lift: its plans press no torso pad";
+  }
   // The measures saw the whole run.
   EXPECT_NEAR(sim.measures().run_s, sim.t_s(), 1e-6);
 }
@@ -84,6 +87,21 @@ TEST(SceneRegistry, HasTheCurriculumAndTheFourTasks_WhenListed) {
   }
   EXPECT_NE(find_scene(default_scene_name()), nullptr);
   EXPECT_DOUBLE_EQ(find_scene("medication_preparation")->time_limit_s, 300.0);
+}
+
+TEST(SceneRegistry, G1HasItsOwnLayouts_OtherProfilesTiagos) {
+  const Scene& tiago = *find_scene("unimanual_translation");
+  const Scene& g1 = *find_scene("unimanual_translation", "g1");
+  // G1's training table is higher and nearer (its fixed shoulders, its shorter reach).
+  EXPECT_DOUBLE_EQ(tiago.layout.furniture[0].height_m, 0.55);
+  EXPECT_DOUBLE_EQ(g1.layout.furniture[0].height_m, 0.85);
+  EXPECT_LT(g1.layout.objects[0].x_m, tiago.layout.objects[0].x_m);
+  EXPECT_EQ(&*find_scene("unimanual_translation", "srs"), &tiago);
+  ASSERT_EQ(all_scenes("g1").size(), all_scenes().size());
+  for (std::size_t i = 0; i < all_scenes().size(); ++i) {
+    EXPECT_EQ(all_scenes("g1")[i].name, all_scenes()[i].name);
+    EXPECT_EQ(all_scenes("g1")[i].success_text, all_scenes()[i].success_text);
+  }
 }
 
 TEST(Strategies, CoordinatedOverlapsComponentsMore_WhenSamePlan) {
