@@ -275,7 +275,8 @@ Scene head_torso_base_arm(const SceneFit& f) {
   s.layout.furniture.push_back(table("low_table", f.pick(0.75, 0.63), 0.0, 0.3, 0.4, low));
   s.layout.furniture.push_back(shelf("shelf", 0.5, 2.3, 0.5, 0.2, {0.5, 1.0}, 1.3));
   s.layout.torso_lift_m = 0.0;
-  s.layout.objects.push_back(item("box", f.pick(0.60, 0.37), f.pick(-0.25, -0.20), low, 0.03, 0.05));
+  s.layout.objects.push_back(
+      item("box", f.pick(0.60, 0.37), f.pick(-0.25, -0.20), low, 0.03, 0.05));
   s.max_seconds = 150.0;
   s.success = [](const SceneView& v) {
     const ObjectState* b = v.objects.find("box");
@@ -293,8 +294,8 @@ Scene head_torso_base_arm(const SceneFit& f) {
     pick(p, kR, "box", 0.10);
     p.push_back(
         phase(reach(kR, in_base(tuck.x(), tuck.y(), tuck.z())), drive(via.x, via.y, M_PI / 2.0)));
-    p.push_back(with_torso(f, 0.35, look_at(point(Vec3(0.7, 2.17, 1.0))),
-                           drive(0.5, stop_y, M_PI / 2.0)));
+    p.push_back(
+        with_torso(f, 0.35, look_at(point(Vec3(0.7, 2.17, 1.0))), drive(0.5, stop_y, M_PI / 2.0)));
     place(p, kR, "box", Vec3(to.x, to.y, 1.0 + 0.07), 0.06);
     p.push_back(phase(pause_arm(kR)));
     return p;

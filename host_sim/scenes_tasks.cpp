@@ -104,19 +104,19 @@ Scene object_organization(const SceneFit& f) {
     pick_both(p, "spray", "brush");
     p.push_back(tuck(f, tuck_z));
     p.push_back(phase(drive(away_x, 1.0, kHalfPi)));
-    p.push_back(with_torso(f, 0.2, look_at(point(Vec3(1.5, 2.33, 0.9))),
-                           drive(1.5, at_wall, kHalfPi)));
+    p.push_back(
+        with_torso(f, 0.2, look_at(point(Vec3(1.5, 2.33, 0.9))), drive(1.5, at_wall, kHalfPi)));
     place_both(p, "spray", Vec3(1.25, 2.33, 0.93), "brush", Vec3(1.75, 2.33, 0.93));
     // Trip 2: the low table behind.
     p.push_back(tuck(f, tuck_z));
     p.push_back(phase(drive(-0.1, 1.0, -kHalfPi)));
-    p.push_back(with_torso(f, 0.0, look_at(point(Vec3(-0.1, -1.33, 0.45))),
-                           drive(-0.1, at_low, -kHalfPi)));
+    p.push_back(
+        with_torso(f, 0.0, look_at(point(Vec3(-0.1, -1.33, 0.45))), drive(-0.1, at_low, -kHalfPi)));
     pick_both(p, "sponge", "soap");
     p.push_back(tuck(f, tuck_low_z));
     p.push_back(phase(drive(-0.1, 1.0, kHalfPi)));
-    p.push_back(with_torso(f, 0.2, look_at(point(Vec3(2.5, 2.33, 0.9))),
-                           drive(2.5, at_wall, kHalfPi)));
+    p.push_back(
+        with_torso(f, 0.2, look_at(point(Vec3(2.5, 2.33, 0.9))), drive(2.5, at_wall, kHalfPi)));
     place_both(p, "sponge", Vec3(2.25, 2.33, 0.93), "soap", Vec3(2.75, 2.33, 0.93));
     p.push_back(phase(pause_arm(kL), pause_arm(kR)));
     return p;
@@ -187,8 +187,8 @@ Scene hydration(const SceneFit& f) {
   ObjectSpec bottle = item("bottle", at.x, at.y, t, 0.03, 0.08, ObjectKind::kBottle);
   bottle.blocks = 10;
   l.objects.push_back(bottle);
-  l.objects.push_back(item("mug", f.pick(0.62, 0.40), f.pick(-0.14, -0.06), t, 0.05, 0.05,
-                           ObjectKind::kMug));
+  l.objects.push_back(
+      item("mug", f.pick(0.62, 0.40), f.pick(-0.14, -0.06), t, 0.05, 0.05, ObjectKind::kMug));
   s.max_seconds = 150.0;
   s.success = [](const SceneView& v) {
     const ObjectState* m = v.objects.find("mug");
@@ -267,11 +267,11 @@ Scene laundry(const SceneFit& f) {
     p.push_back(phase(converse(3.0, 8.0), pause_arm(kL)));
     // Carry the basket by its handle to the high table.
     pick(p, kR, "basket", 0.12);
-    p.push_back(phase(reach(kR, in_base(carry.x(), carry.y(), carry.z())),
-                      drive(away_x, stop_y, kHalfPi)));
+    p.push_back(
+        phase(reach(kR, in_base(carry.x(), carry.y(), carry.z())), drive(away_x, stop_y, kHalfPi)));
     p.push_back(phase(converse(2.0, 5.0)));
-    p.push_back(with_torso(f, 0.3, look_at(point(Vec3(2.15, 1.72, 0.8))),
-                           drive(2.0, stop_y, kHalfPi)));
+    p.push_back(
+        with_torso(f, 0.3, look_at(point(Vec3(2.15, 1.72, 0.8))), drive(2.0, stop_y, kHalfPi)));
     if (f.g1()) {
       p.push_back(phase(drive(2.0, 1.075, kHalfPi)));
     }

@@ -47,8 +47,8 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
       GetParam().op == "coordinated" ? Strategy::kCoordinated : Strategy::kSequential;
   auto op = std::make_unique<ScriptedOperator>(scene.plan(), st, 1);
   const ScriptedOperator* script = op.get();
-  Simulation sim(scene, make_core_controller(GetParam().profile, scene.time_limit_s),
-                 std::move(op), RunOptions{});
+  Simulation sim(scene, make_core_controller(GetParam().profile, scene.time_limit_s), std::move(op),
+                 RunOptions{});
   sim.run();
   const TaskErrors e = sim.errors();
   EXPECT_TRUE(sim.success()) << scene.success_text;
@@ -65,7 +65,8 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
     EXPECT_NEAR(sim.status().remaining_s, scene.time_limit_s - sim.t_s(), 0.01);
   }
   if (GetParam().profile == "g1") {
-    EXPECT_DOUBLE_EQ(sim.measures().torso_active_s, 0.0) << "G1 has no lift: its plans press no torso pad";
+    EXPECT_DOUBLE_EQ(sim.measures().torso_active_s, 0.0)
+        << "G1 has no lift: its plans press no torso pad";
   }
   // The measures saw the whole run.
   EXPECT_NEAR(sim.measures().run_s, sim.t_s(), 1e-6);
