@@ -174,15 +174,24 @@ ChainResult run_chain(const Chain& c, const fs::path& dir) {
 }
 
 /// The tolerance of the comparison: the task figures exactly (success, errors), times within
-/// 3 ticks, every measure within 1 % or 3 ticks' worth, whichever is larger.
-void expect_agree(const std::string& reference, const std::string& served, double tick_s) {
+/// 3 ticks, every measure within 1 % or 3 ticks' worth, whichever is larger. Without
+/// `hand_and_scan` (the G1 binding: its rubber hand reports a fixed opening and it has no
+/// LiDAR scan, docs/robot-integration.md) the served robot cannot grasp and its core sees no
+/// returns, so success, the task time and the near-obstacle measures are not compared.
+void expect_agree(const std::string& reference, const std::string& served, double tick_s,
+                  bool hand_and_scan = true) {
   const std::map<std::string, double> a = numbers(reference);
   const std::map<std::string, double> b = numbers(served);
   ASSERT_GT(a.size(), 20U) << reference;
   const bool done = reference.find("\"success\": true") != std::string::npos;
-  EXPECT_EQ(served.find("\"success\": true") != std::string::npos, done) << served;
+  if (hand_and_scan) {
+    EXPECT_EQ(served.find("\"success\": true") != std::string::npos, done) << served;
+  }
   for (const auto& [name, va] : a) {
     if (name.rfind("params.", 0) == 0 || name == "seed") {
+      continue;
+    }
+    if (!hand_and_scan && (name == "task_time_s" || name.rfind("measures.near_obstacle", 0) == 0)) {
       continue;
     }
     ASSERT_EQ(b.count(name), 1U) << name;
@@ -211,12 +220,16 @@ TEST(OnboardDdsProgram, Ros2_FourProcesses_AgreeWithTheInProcessRun) {
       << r.onboard_json;
 }
 
-// No scene is done by the G1's scripted operator yet (its scenes are their own work): the
-// chain runs the scene to its cap, and every figure, success included, must agree.
+// The G1's scripted operator does the scene in G1's own layout (docs/host_sim.md), in
+// process; over the G1 binding the rubber hand does not grasp, so the served robot moves
+// the same but does not finish the task.
 TEST(OnboardDdsProgram, Unitree_FourProcesses_AgreeWithTheInProcessRun) {
   const fs::path dir = fresh_dir("dds_unitree");
   const ChainResult r = run_chain({"unitree", "g1", "unimanual_translation", 8.0, 91}, dir);
-  expect_agree(r.reference_json, r.served_json, 0.002);
+  EXPECT_NE(r.reference_json.find("\"success\": true"), std::string::npos)
+      << "the recording does the task";
+  EXPECT_NE(r.served_json.find("\"success\": false"), std::string::npos) << r.served_json;
+  expect_agree(r.reference_json, r.served_json, 0.002, false);
   EXPECT_NE(r.onboard_json.find("\"losses\": 0"), std::string::npos) << r.onboard_json;
 }
 

@@ -104,7 +104,7 @@ class Recorder final : public host_sim::Operator {
 /// The scene's scripted operator for `seconds` driving `profile`'s core, as a recording.
 inline std::string record(const std::string& scene_name, double seconds,
                           const std::string& profile = "tiago") {
-  const host_sim::Scene& scene = *host_sim::find_scene(scene_name);
+  const host_sim::Scene& scene = *host_sim::find_scene(scene_name, profile);
   auto rec = std::make_unique<Recorder>(std::make_unique<host_sim::ScriptedOperator>(
       scene.plan(), host_sim::Strategy::kSequential, 1));
   Recorder* view = rec.get();
