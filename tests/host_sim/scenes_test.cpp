@@ -1,6 +1,7 @@
 // Every scene completes with each of its scripted operators, meets its success criterion,
 // makes none of the errors the paper counts, and the medication task finishes inside its
-// five minutes. Under the sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
+// five minutes; for both robots, each with its own layout (scene_fit.hpp). Under the
+// sanitizers (TELEOP_TEST_SCALE < 1) only the short scenes run.
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -14,19 +15,22 @@ namespace {
 using test_support::test_scale;
 
 struct Case {
+  std::string profile;
   std::string scene;
   std::string op;
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.scene << " / " << c.op;
+  *os << c.profile << " / " << c.scene << " / " << c.op;
 }
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  for (const Scene& s : all_scenes()) {
-    for (const std::string& op : scripted_operator_names()) {
-      c.push_back({s.name, op});
+  for (const char* profile : {"tiago", "g1"}) {
+    for (const Scene& s : all_scenes(profile)) {
+      for (const std::string& op : scripted_operator_names()) {
+        c.push_back({profile, s.name, op});
+      }
     }
   }
   return c;
@@ -35,7 +39,7 @@ std::vector<Case> cases() {
 class SceneRun : public testing::TestWithParam<Case> {};
 
 TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
-  const Scene& scene = *find_scene(GetParam().scene);
+  const Scene& scene = *find_scene(GetParam().scene, GetParam().profile);
   if (test_scale() < 1.0 && scene.max_seconds > 100.0) {
     GTEST_SKIP() << "long scene skipped at TELEOP_TEST_SCALE < 1";
   }
@@ -43,7 +47,7 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
       GetParam().op == "coordinated" ? Strategy::kCoordinated : Strategy::kSequential;
   auto op = std::make_unique<ScriptedOperator>(scene.plan(), st, 1);
   const ScriptedOperator* script = op.get();
-  Simulation sim(scene, make_core_controller("tiago", scene.time_limit_s), std::move(op),
+  Simulation sim(scene, make_core_controller(GetParam().profile, scene.time_limit_s), std::move(op),
                  RunOptions{});
   sim.run();
   const TaskErrors e = sim.errors();
@@ -60,13 +64,19 @@ TEST_P(SceneRun, CompletesWithoutErrors_WhenScriptedOperatorDrives) {
     EXPECT_TRUE(sim.status().has_time_limit);
     EXPECT_NEAR(sim.status().remaining_s, scene.time_limit_s - sim.t_s(), 0.01);
   }
+  if (GetParam().profile == "g1") {
+    EXPECT_DOUBLE_EQ(sim.measures().torso_active_s, 0.0)
+        << "G1 has no lift: its plans press no torso pad";
+  }
   // The measures saw the whole run.
   EXPECT_NEAR(sim.measures().run_s, sim.t_s(), 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllScenes, SceneRun, testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<Case>& i) {
-                           return i.param.scene + "_" + i.param.op;
+                           // TIAGo's names as they were, G1's prefixed.
+                           const std::string p = i.param.profile == "tiago" ? "" : "g1_";
+                           return p + i.param.scene + "_" + i.param.op;
                          });
 
 TEST(SceneRegistry, HasTheCurriculumAndTheFourTasks_WhenListed) {
@@ -78,6 +88,21 @@ TEST(SceneRegistry, HasTheCurriculumAndTheFourTasks_WhenListed) {
   }
   EXPECT_NE(find_scene(default_scene_name()), nullptr);
   EXPECT_DOUBLE_EQ(find_scene("medication_preparation")->time_limit_s, 300.0);
+}
+
+TEST(SceneRegistry, G1HasItsOwnLayouts_OtherProfilesTiagos) {
+  const Scene& tiago = *find_scene("unimanual_translation");
+  const Scene& g1 = *find_scene("unimanual_translation", "g1");
+  // G1's training table is higher and nearer (its fixed shoulders, its shorter reach).
+  EXPECT_DOUBLE_EQ(tiago.layout.furniture[0].height_m, 0.55);
+  EXPECT_DOUBLE_EQ(g1.layout.furniture[0].height_m, 0.85);
+  EXPECT_LT(g1.layout.objects[0].x_m, tiago.layout.objects[0].x_m);
+  EXPECT_EQ(&*find_scene("unimanual_translation", "srs"), &tiago);
+  ASSERT_EQ(all_scenes("g1").size(), all_scenes().size());
+  for (std::size_t i = 0; i < all_scenes().size(); ++i) {
+    EXPECT_EQ(all_scenes("g1")[i].name, all_scenes()[i].name);
+    EXPECT_EQ(all_scenes("g1")[i].success_text, all_scenes()[i].success_text);
+  }
 }
 
 TEST(Strategies, CoordinatedOverlapsComponentsMore_WhenSamePlan) {
