@@ -174,7 +174,8 @@ ChainResult run_chain(const Chain& c, const fs::path& dir) {
 }
 
 /// The tolerance of the comparison: the task figures exactly (success, errors), times within
-/// 3 ticks, every measure within 1 % or 3 ticks' worth, whichever is larger. Without
+/// 3 ticks, every measure within 1 % or 3 ticks' worth, whichever is larger (the person-scale
+/// activity figures a pause more, their episodes one more). Without
 /// `hand_and_scan` (the G1 binding: its rubber hand reports a fixed opening and it has no
 /// LiDAR scan, docs/robot-integration.md) the served robot cannot grasp and its core sees no
 /// returns, so success, the task time and the near-obstacle measures are not compared.
@@ -200,7 +201,20 @@ void expect_agree(const std::string& reference, const std::string& served, doubl
       EXPECT_EQ(va, vb) << name;
       continue;
     }
-    EXPECT_NEAR(va, vb, std::max(0.01 * std::fabs(va), 3.0 * tick_s) + 1e-9) << name;
+    // Activity is judged at a person's scale (pauses under 0.25 s filled, episodes joined
+    // within it, docs/measures.md): a few ticks of the chain's timing can carry a pause
+    // across that threshold, which moves these by up to one pause and one episode.
+    if (name.size() > 9 && name.compare(name.size() - 9, 9, "_episodes") == 0) {
+      EXPECT_NEAR(va, vb, 1.0) << name;
+      continue;
+    }
+    const bool person_scale =
+        name.find("_active_s") != std::string::npos || name.find("coordinated") != std::string::npos ||
+        name.find("discontinuation") != std::string::npos ||
+        (name.find("_arm_s") != std::string::npos && name.find("limit") == std::string::npos) ||
+        name == "measures.head_base_s" || name == "measures.bimanual_s";
+    const double pause_s = person_scale ? 0.25 : 0.0;
+    EXPECT_NEAR(va, vb, std::max(0.01 * std::fabs(va), 3.0 * tick_s) + pause_s + 1e-9) << name;
   }
 }
 
