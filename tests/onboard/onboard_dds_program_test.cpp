@@ -209,7 +209,8 @@ void expect_agree(const std::string& reference, const std::string& served, doubl
       continue;
     }
     const bool person_scale =
-        name.find("_active_s") != std::string::npos || name.find("coordinated") != std::string::npos ||
+        name.find("_active_s") != std::string::npos ||
+        name.find("coordinated") != std::string::npos ||
         name.find("discontinuation") != std::string::npos ||
         (name.find("_arm_s") != std::string::npos && name.find("limit") == std::string::npos) ||
         name == "measures.head_base_s" || name == "measures.bimanual_s";
