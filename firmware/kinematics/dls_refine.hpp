@@ -64,14 +64,15 @@ IkStatus classify(S position_error_m, S orientation_error_rad, const IkTolerance
   return IkStatus::kOutOfReach;
 }
 
-/// One iteration of dls_refine_adaptive (below) on q, which must be inside the soft limits
-/// and stays there. False when the refinement stops: q is within `converge`, or a step's
-/// system is singular. Exposed so that a solver whose work is cut into slices
-/// (TiagoArmIk::resume) runs the same iterations one at a time.
+/// One iteration of dls_refine_adaptive (below) that also writes out the errors of q at the
+/// start of the step;
+/// `converged` says it stopped because q is within `converge` (then they are q's final
+/// errors, and the caller needs no FK of its own to classify the answer).
 template <class S, std::size_t N>
-bool dls_iteration(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
-                   std::array<S, N>& q, const DlsConfig<S>& cfg, S error_damping,
-                   const IkTolerance<S>& converge) noexcept {
+bool dls_iteration_measured(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                            std::array<S, N>& q, const DlsConfig<S>& cfg, S error_damping,
+                            const IkTolerance<S>& converge, S& position_error_out,
+                            S& orientation_error_out, bool& converged) noexcept {
   constexpr int kN = static_cast<int>(N);
   const S w = cfg.orientation_scale_m;
   std::array<math::Pose<S>, N + 1> f{};
@@ -80,7 +81,11 @@ bool dls_iteration(const ChainKinematics<S, N>& chain, const math::Pose<S>& targ
   const math::Vec3<S> ep = target.translation - p;
   const math::Vec3<S> eo =
       math::rotation_log(math::Mat3<S>(target.rotation * f[N].rotation.transpose()));
-  if (math::norm(ep) <= converge.position_m && math::norm(eo) <= converge.orientation_rad) {
+  position_error_out = math::norm(ep);
+  orientation_error_out = math::norm(eo);
+  converged = position_error_out <= converge.position_m &&
+              orientation_error_out <= converge.orientation_rad;
+  if (converged) {
     return false;
   }
   math::Mat<S, 6, kN> j;
@@ -124,6 +129,21 @@ bool dls_iteration(const ChainKinematics<S, N>& chain, const math::Pose<S>& targ
   return true;
 }
 
+/// One iteration of dls_refine_adaptive (below) on q, which must be inside the soft limits
+/// and stays there. False when the refinement stops: q is within `converge`, or a step's
+/// system is singular. Exposed so that a solver whose work is cut into slices
+/// (TiagoArmIk::resume) runs the same iterations one at a time.
+template <class S, std::size_t N>
+bool dls_iteration(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                   std::array<S, N>& q, const DlsConfig<S>& cfg, S error_damping,
+                   const IkTolerance<S>& converge) noexcept {
+  S position_error = S(0);
+  S orientation_error = S(0);
+  bool converged = false;
+  return dls_iteration_measured(chain, target, q, cfg, error_damping, converge, position_error,
+                                orientation_error, converged);
+}
+
 /// Refines `q` toward `target` (tool pose in the chain base frame). q stays inside the soft
 /// limits throughout; the result carries the final errors and status. The damping is
 /// lambda^2 = damping^2 + error_damping |e|^2 (e the weighted 6-D error [m]): with
@@ -142,6 +162,86 @@ IkResult<S, N> dls_refine_adaptive(const ChainKinematics<S, N>& chain, const mat
   for (int it = 0; it < cfg.iterations; ++it) {
     if (!dls_iteration(chain, target, q, cfg, error_damping, converge)) {
       break;
+    }
+  }
+  IkResult<S, N> r;
+  r.q = q;
+  pose_error(chain, q, target, r.position_error_m, r.orientation_error_rad);
+  r.status = classify(r.position_error_m, r.orientation_error_rad, tol);
+  return r;
+}
+
+/// Reaches for the target's position alone from q (inside the limits): up to `iterations`
+/// damped steps on the 3-D position error (lambda^2 = damping^2 + |e|^2, joints locked at the
+/// limits they would cross, as dls_iteration), stopping within converge_m [m]. The answer
+/// a solver returns when the full pose is out of reach: if the position is reached it is
+/// kOrientationUnreachable (position exact, orientation as near q's as the minimum-norm
+/// steps leave it), else kOutOfReach.
+template <class S, std::size_t N>
+IkResult<S, N> position_refine(const ChainKinematics<S, N>& chain, const math::Pose<S>& target,
+                               std::array<S, N> q, int iterations, S damping, S max_step,
+                               S converge_m, const IkTolerance<S>& tol) noexcept {
+  constexpr int kN = static_cast<int>(N);
+  for (std::size_t i = 0; i < N; ++i) {
+    q[i] = math::clamp(q[i], chain.lower(i), chain.upper(i));
+  }
+  for (int it = 0; it < iterations; ++it) {
+    std::array<math::Pose<S>, N + 1> f{};
+    chain.frames(q, f);
+    const math::Vec3<S> p = f[N].translation;
+    math::Vec3<S> e = target.translation - p;
+    if (math::norm(e) <= converge_m) {
+      break;
+    }
+    math::Mat<S, 3, kN> j;
+    for (int i = 0; i < kN; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      const math::Vec3<S> z = f[ui].rotation * chain.axis(ui);
+      j.col(i) = z.cross(math::Vec3<S>(p - f[ui].translation));
+    }
+    const S lambda2 = damping * damping + e.squaredNorm();
+    math::Vec<S, kN> dq;
+    bool ok = true;
+    for (int pass = 0; pass < 2 && ok; ++pass) {
+      math::Mat<S, 3, 3> a = j * j.transpose();
+      for (int i = 0; i < 3; ++i) {
+        a(i, i) += lambda2;
+      }
+      math::Vec<S, 3> y;
+      ok = math::cholesky_solve<S, 3>(a, e, y);
+      if (!ok) {
+        break;
+      }
+      dq = j.transpose() * y;
+      S largest = S(0);
+      for (int i = 0; i < kN; ++i) {
+        largest = math::max(largest, math::abs(dq(i)));
+      }
+      if (largest > max_step) {
+        dq *= max_step / largest;
+      }
+      bool locked = false;
+      for (int i = 0; pass == 0 && i < kN; ++i) {
+        const auto ui = static_cast<std::size_t>(i);
+        const S next = q[ui] + dq(i);
+        if (next < chain.lower(ui) || chain.upper(ui) < next) {
+          const S to_limit = math::clamp(next, chain.lower(ui), chain.upper(ui)) - q[ui];
+          e -= math::Vec3<S>(j.col(i) * to_limit);
+          q[ui] += to_limit;
+          j.col(i).setZero();
+          locked = true;
+        }
+      }
+      if (!locked) {
+        break;
+      }
+    }
+    if (!ok) {
+      break;
+    }
+    for (int i = 0; i < kN; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      q[ui] = math::clamp(q[ui] + dq(i), chain.lower(ui), chain.upper(ui));
     }
   }
   IkResult<S, N> r;

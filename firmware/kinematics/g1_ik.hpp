@@ -33,8 +33,12 @@ class G1ArmIk {
   static constexpr double kPolishRadiusM = 1e-3;
   /// Arm angles tried with every model branch.
   static constexpr int kPsiSeeds = 4;
-  /// Seeds at most: q_prev, the model's closed-form choice, 8 branches at kPsiSeeds angles.
-  static constexpr int kMaxSeeds = 2 + 8 * kPsiSeeds;
+  /// Seeds at most: q_prev, then 8 branches at kPsiSeeds arm angles.
+  static constexpr int kMaxSeeds = 1 + 8 * kPsiSeeds;
+  /// The cap on the work: DLS steps over all seeds of one solve.
+  static constexpr int kMaxIterations = 1200;
+  /// Position-only steps for a pose not reached (dls_refine.hpp, position_refine).
+  static constexpr int kReachIterations = 24;
   /// q_prev seeds the refinement directly when its pose is this near the target
   /// [m, weighted with kOrientationScaleM per rad].
   static constexpr double kWarmRadiusM = 0.08;
@@ -44,7 +48,11 @@ class G1ArmIk {
   explicit G1ArmIk(const ArmSpec& spec) noexcept
       : chain_(spec),
         model_geometry_(detail::srs_geometry_from_chain(chain_, true)),
-        model_(model_geometry_, lowers(chain_), uppers(chain_)) {}
+        model_(model_geometry_, lowers(chain_), uppers(chain_)) {
+    for (std::size_t i = 0; i < 7; ++i) {
+      mid_[i] = (chain_.lower(i) + chain_.upper(i)) / S(2);
+    }
+  }
 
   /// target: grasping-point pose in the torso_link frame; q_prev: previous joints or a
   /// mid-range seed [rad]. Bounded work; q always inside the soft limits. When no seed
@@ -54,10 +62,35 @@ class G1ArmIk {
     if (!detail::valid_target(target)) {
       return detail::invalid_input_result(q0);
     }
+    const IkResult<S, 7> best = search(target, q0);
+    if (best.status == IkStatus::kSolved) {
+      return best;
+    }
+    // The pose is not reached: reach for the position alone (kOrientationUnreachable when it
+    // is reached), from the best answer, then q_prev, then mid-range (a position-only
+    // descent can stop in a local minimum at a limit); else keep the least weighted error,
+    // orientation held (kOutOfReach).
+    const std::array<Joints, 3> starts{best.q, q0, mid_};
+    for (const Joints& start : starts) {
+      const IkResult<S, 7> p = position_refine(
+          chain_, target, start, kReachIterations, math::from_double<S>(1e-6),
+          math::from_double<S>(0.3), math::from_double<S>(is_double() ? 1e-13 : 2e-6), tolerance());
+      if (p.status == IkStatus::kOrientationUnreachable) {
+        return p;
+      }
+    }
+    return best;
+  }
+
+  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
+
+ private:
+  IkResult<S, 7> search(const math::Pose<S>& target, const Joints& q0) const noexcept {
     IkResult<S, 7> best;
     bool have = false;
+    int budget = kMaxIterations;
     const auto attempt = [&](const Joints& seed) {
-      const IkResult<S, 7> r = refine(target, seed);
+      const IkResult<S, 7> r = refine(target, seed, budget);
       if (!have || weighted(r) < weighted(best)) {
         best = r;
         have = true;
@@ -71,6 +104,9 @@ class G1ArmIk {
         attempt(q0)) {
       return best;
     }
+    // The model's closed-form choice (branch nearest q_prev, psi nearest psi_prev inside the
+    // feasible intervals), then the other branches at their own feasible psi nearest
+    // psi_prev, nearest q_prev first.
     const detail::SrsSetup<S> setup = model_.setup(target, q0);
     detail::SrsCandidate<S> c = model_.previous_branch_at_previous_psi(setup, q0);
     if (!c.feasible) {
@@ -82,6 +118,17 @@ class G1ArmIk {
     if (attempt(c.q)) {
       return best;
     }
+    std::array<detail::SrsCandidate<S>, 8> seeds{};
+    model_.branch_candidates(setup, q0, seeds);
+    sort_seeds(seeds);
+    for (const detail::SrsCandidate<S>& sd : seeds) {
+      if (!sd.feasible || budget <= 0) {
+        break;
+      }
+      if (sd.q != c.q && attempt(sd.q)) {
+        return best;
+      }
+    }
     // Then every branch of the model at psi_prev, psi_prev + pi/2, - pi/2 and + pi: at each,
     // the in-limit ones first and nearest q_prev first. Clamped (out-of-limit) model answers
     // are seeds too: the exact chain's solution is often just inside where the model's is
@@ -89,12 +136,14 @@ class G1ArmIk {
     for (int k = 0; k < kPsiSeeds; ++k) {
       const int m = (k + 1) / 2;
       const S offset = S(k % 2 == 1 ? m : -m) * math::pi<S>() / S(2);
-      std::array<detail::SrsCandidate<S>, 8> seeds{};
       for (int bi = 0; bi < 8; ++bi) {
         seeds[static_cast<std::size_t>(bi)] = model_.branch_at_offset(setup, bi, offset, q0);
       }
       sort_seeds(seeds);
       for (const detail::SrsCandidate<S>& sd : seeds) {
+        if (budget <= 0) {
+          return best;
+        }
         if (attempt(sd.q)) {
           return best;
         }
@@ -103,8 +152,7 @@ class G1ArmIk {
     return best;
   }
 
-  const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
-
+ public:
   /// The S-R-S model the seeds come from (for tests and docs).
   const detail::SrsGeometry<S>& model() const noexcept { return model_geometry_; }
 
@@ -117,20 +165,43 @@ class G1ArmIk {
  private:
   static constexpr bool is_double() noexcept { return math::ScalarTraits<S>::kEpsilon < 1e-10; }
 
-  IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed) const noexcept {
+  IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed,
+                        int& budget) const noexcept {
     // Levenberg-Marquardt-like damping (large far away, vanishing near the answer) so that
-    // the last steps converge quadratically to working precision. A seed that got close
-    // (within kPolishRadiusM) but not to tolerance gets kPolishIterations more steps.
+    // the last steps converge quadratically to working precision. A seed that ended within
+    // kPolishRadiusM but not to tolerance gets kPolishIterations more steps. The errors come
+    // from the step that found q converged, so a converged seed costs no extra FK.
     const DlsConfig<S> cfg{kIterations, math::from_double<S>(1e-6),
                            math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.3)};
     const double c = is_double() ? 1e-13 : 2e-6;
     const IkTolerance<S> converge{math::from_double<S>(c), math::from_double<S>(c)};
-    IkResult<S, 7> r = dls_refine_adaptive(chain_, target, seed, cfg, S(1), converge, tolerance());
-    if (r.status != IkStatus::kSolved && weighted(r) < math::from_double<S>(kPolishRadiusM)) {
-      const DlsConfig<S> polish{kPolishIterations, cfg.damping, cfg.orientation_scale_m,
-                                cfg.max_step_rad};
-      r = dls_refine_adaptive(chain_, target, r.q, polish, S(1), converge, tolerance());
+    IkResult<S, 7> r;
+    r.q = seed;
+    for (std::size_t i = 0; i < 7; ++i) {
+      r.q[i] = math::clamp(r.q[i], chain_.lower(i), chain_.upper(i));
     }
+    bool measured = false;
+    int steps = 0;
+    const auto run = [&](int limit) {
+      for (; steps < limit; ++steps) {
+        --budget;
+        if (!dls_iteration_measured(chain_, target, r.q, cfg, S(1), converge, r.position_error_m,
+                                    r.orientation_error_rad, measured)) {
+          return;
+        }
+      }
+    };
+    run(kIterations);
+    if (!measured) {
+      pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
+    }
+    if (!measured && weighted(r) < math::from_double<S>(kPolishRadiusM)) {
+      run(kIterations + kPolishIterations);
+      if (!measured) {
+        pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
+      }
+    }
+    r.status = classify(r.position_error_m, r.orientation_error_rad, tolerance());
     return r;
   }
 
@@ -172,6 +243,7 @@ class G1ArmIk {
   ChainKinematics<S, 7> chain_;
   detail::SrsGeometry<S> model_geometry_;
   detail::SrsCore<S> model_;
+  Joints mid_{};
 };
 
 }  // namespace teleop::kinematics

@@ -68,10 +68,19 @@ class SrsArmIk {
       const IkResult<S, 7> p =
           dls_refine_adaptive(chain_, target, lv.q, cfg, S(0), tolerance(), tolerance());
       if (weighted(p) < weighted(r)) {
-        return p;
+        r = p;
       }
     }
-    return r;
+    if (r.status == IkStatus::kSolved) {
+      return r;
+    }
+    // kOutOfReach is a claim about the position: reach for the position alone first, and
+    // answer kOrientationUnreachable when it is reached.
+    const IkResult<S, 7> p = position_refine(
+        chain_, target, r.q, kReachIterations, math::from_double<S>(1e-6),
+        math::from_double<S>(0.3),
+        math::from_double<S>(math::ScalarTraits<S>::kEpsilon < 1e-10 ? 1e-13 : 2e-6), tolerance());
+    return p.status == IkStatus::kOrientationUnreachable ? p : r;
   }
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
@@ -87,6 +96,8 @@ class SrsArmIk {
   static constexpr double kFastPathRad = 0.35;
   /// Fixed DLS budget for targets no branch reaches.
   static constexpr int kPolishIterations = 24;
+  /// Position-only steps for a pose no branch reaches (dls_refine.hpp, position_refine).
+  static constexpr int kReachIterations = 24;
   /// Weight of 1 rad of orientation error against position [m] when comparing answers.
   static constexpr double kOrientationScaleM = 0.2;
 

@@ -241,6 +241,72 @@ class SrsCore {
     return best;
   }
 
+  /// Every branch (index = elbow x 4 + shoulder sign bit 0 + wrist sign bit 1, as in
+  /// branch_at_offset) at its own feasible psi nearest psi_prev (best_in_intervals' choice
+  /// per branch, without its pruning), or, when that branch has no feasible psi, at psi_prev
+  /// clamped into the limits (`feasible` false). G1's ranked seeds.
+  void branch_candidates(const SrsSetup<S>& s, const Joints& q_prev,
+                         std::array<SrsCandidate<S>, 8>& out) const noexcept {
+    for (std::size_t ei = 0; ei < 2; ++ei) {
+      const ElbowBranch<S>& e = s.elbow[ei];
+      if (!e.valid) {
+        for (std::size_t combo = 0; combo < 4; ++combo) {
+          out[ei * 4 + combo] = SrsCandidate<S>{};
+          out[ei * 4 + combo].q = q_prev;
+        }
+        continue;
+      }
+      const UnitAngle<S> prev = unit_angle(e.psi_prev_cos, e.psi_prev_sin);
+      std::array<UnitAngle<S>, kMaxRoots> roots{};
+      std::array<std::uint8_t, kMaxRoots> flags{};
+      std::size_t n = 0;
+      std::size_t prev_arc = 0;
+      if (e.exact) {
+        const TripleArcs<S> sh = triple_arcs(shoulder_, e.shoulder_forms, prev);
+        const TripleArcs<S> wr = triple_arcs(wrist_, e.wrist_forms, prev);
+        std::size_t i = 0;
+        std::size_t j = 0;
+        std::size_t arc_s = sh.n == 0 ? 0 : sh.n - 1;
+        std::size_t arc_w = wr.n == 0 ? 0 : wr.n - 1;
+        while (i < sh.n || j < wr.n) {
+          if (j >= wr.n || (i < sh.n && sh.roots[i].key <= wr.roots[j].key)) {
+            roots[n] = sh.roots[i];
+            arc_s = i++;
+          } else {
+            roots[n] = wr.roots[j];
+            arc_w = j++;
+          }
+          flags[n++] = combine_flags(sh.flags[arc_s], wr.flags[arc_w]);
+        }
+        if (n == 0) {
+          flags[0] = combine_flags(sh.flags[0], wr.flags[0]);
+        } else {
+          for (std::size_t k = 0; k < n; ++k) {
+            if (in_arc(prev.key, roots[k].key, roots[k + 1 < n ? k + 1 : 0].key, n == 1)) {
+              prev_arc = k;
+            }
+          }
+        }
+      }
+      for (std::uint8_t combo = 0; combo < 4; ++combo) {
+        const auto bit = static_cast<std::uint8_t>(1U << combo);
+        UnitAngle<S> psi = prev;
+        bool found = e.exact && (flags[prev_arc] & bit) != 0;
+        if (e.exact && !found && n > 0) {
+          found = nearest_feasible_end(prev, roots, n, flags, bit, psi);
+        }
+        if (!found) {
+          psi = prev;
+        }
+        const S sigma_s = (combo & 1U) == 0 ? S(1) : S(-1);
+        const S sigma_w = (combo & 2U) == 0 ? S(1) : S(-1);
+        SrsCandidate<S> c = evaluate(e, S(0), sigma_s, sigma_w, q_prev, nullptr, &psi.s, &psi.c);
+        c.feasible = c.feasible && found;
+        out[ei * 4 + combo] = c;
+      }
+    }
+  }
+
   /// When no branch is feasible anywhere: the branch and psi (from a fixed set of 16 around
   /// psi_prev) whose joints violate the limits least, clamped, then nearest q_prev.
   SrsCandidate<S> least_violating(const SrsSetup<S>& s, const Joints& q_prev) const noexcept {
