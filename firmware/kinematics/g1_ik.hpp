@@ -29,14 +29,21 @@ class G1ArmIk {
   /// DLS steps from each seed.
   static constexpr int kIterations = 16;
   /// Extra steps for a seed that ended within kPolishRadiusM [m, weighted] of the target.
-  static constexpr int kPolishIterations = 8;
+  static constexpr int kPolishIterations = 32;
   static constexpr double kPolishRadiusM = 1e-3;
+  /// The refinement stops within this [m and rad] in double: a quarter of tolerance(), so
+  /// that the quadratic convergence's last step (1e-11 -> 1e-16) is not paid for.
+  static constexpr double kConvergeDouble = 2.5e-10;
   /// Arm angles tried with every model branch.
   static constexpr int kPsiSeeds = 4;
   /// Seeds at most: q_prev, then 8 branches at kPsiSeeds arm angles.
   static constexpr int kMaxSeeds = 1 + 8 * kPsiSeeds;
   /// The cap on the work: DLS steps over all seeds of one solve.
   static constexpr int kMaxIterations = 1200;
+  /// Corrected-target model solves per seed (corrected()), and the weighted error [m] below
+  /// which the DLS takes over.
+  static constexpr int kCorrections = 4;
+  static constexpr double kHandoverM = 1e-4;
   /// Position-only steps for a pose not reached (dls_refine.hpp, position_refine).
   static constexpr int kReachIterations = 24;
   /// q_prev seeds the refinement directly when its pose is this near the target
@@ -97,12 +104,15 @@ class G1ArmIk {
       }
       return r.status == IkStatus::kSolved;
     };
-    S pe = S(0);
-    S oe = S(0);
-    pose_error(chain_, q0, target, pe, oe);
-    if (pe + math::from_double<S>(kOrientationScaleM) * oe <= math::from_double<S>(kWarmRadiusM) &&
-        attempt(q0)) {
-      return best;
+    // Tracking: q_prev itself when its pose is within kWarmRadiusM of the target (the first
+    // step measures that, so the check costs no FK of its own).
+    {
+      const IkResult<S, 7> r = refine(target, q0, budget, math::from_double<S>(kWarmRadiusM));
+      if (r.status == IkStatus::kSolved) {
+        return r;
+      }
+      best = r;
+      have = true;
     }
     // The model's closed-form choice (branch nearest q_prev, psi nearest psi_prev inside the
     // feasible intervals), then the other branches at their own feasible psi nearest
@@ -115,7 +125,7 @@ class G1ArmIk {
     if (!c.feasible) {
       c = model_.least_violating(setup, q0);
     }
-    if (attempt(c.q)) {
+    if (attempt(corrected(target, c.q))) {
       return best;
     }
     std::array<detail::SrsCandidate<S>, 8> seeds{};
@@ -125,7 +135,7 @@ class G1ArmIk {
       if (!sd.feasible || budget <= 0) {
         break;
       }
-      if (sd.q != c.q && attempt(sd.q)) {
+      if (sd.q != c.q && attempt(corrected(target, sd.q))) {
         return best;
       }
     }
@@ -165,15 +175,73 @@ class G1ArmIk {
  private:
   static constexpr bool is_double() noexcept { return math::ScalarTraits<S>::kEpsilon < 1e-10; }
 
-  IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed,
-                        int& budget) const noexcept {
+  /// The model's forward kinematics (product of exponentials of its axes through S, E0, W0).
+  math::Pose<S> model_fk(const Joints& q) const noexcept {
+    const detail::SrsGeometry<S>& g = model_geometry_;
+    const math::Mat3<S> r123 = math::axis_angle_to_matrix(g.axis[0], q[0]) *
+                               math::axis_angle_to_matrix(g.axis[1], q[1]) *
+                               math::axis_angle_to_matrix(g.axis[2], q[2]);
+    const math::Mat3<S> r4 = math::axis_angle_to_matrix(g.axis[3], q[3]);
+    const math::Mat3<S> r567 = math::axis_angle_to_matrix(g.axis[4], q[4]) *
+                               math::axis_angle_to_matrix(g.axis[5], q[5]) *
+                               math::axis_angle_to_matrix(g.axis[6], q[6]);
+    math::Vec3<S> x = r567 * math::Vec3<S>(g.tool.translation - g.wrist) + g.wrist;
+    x = r4 * math::Vec3<S>(x - g.elbow) + g.elbow;
+    x = r123 * math::Vec3<S>(x - g.shoulder) + g.shoulder;
+    math::Pose<S> t;
+    t.rotation = r123 * r4 * r567 * g.tool.rotation;
+    t.translation = x;
+    return t;
+  }
+
+  /// A model seed moved onto the exact chain by solving the model for a corrected target:
+  /// q <- model IK(M(q) X(q)^-1 target), M the model's FK and X the exact chain's, on q's
+  /// own branch at its arm angle, or the feasible arm angle nearest it (so the limits are
+  /// those of the exact chain once it has converged: the model's joint angles are then the
+  /// exact chain's). The offsets are small against the arm, so each step shrinks the error
+  /// about tenfold; it stops below kHandoverM (the DLS takes over), when the error grows,
+  /// or when the corrected target has no feasible branch.
+  Joints corrected(const math::Pose<S>& target, Joints q) const noexcept {
+    S last = S(0);
+    Joints kept = q;
+    for (int k = 0; k < kCorrections; ++k) {
+      const math::Pose<S> x = chain_.fk(q);
+      const S e = math::norm(math::Vec3<S>(target.translation - x.translation)) +
+                  math::from_double<S>(kOrientationScaleM) *
+                      math::rotation_angle_between(x.rotation, target.rotation);
+      if (k > 0 && !(e < last)) {
+        return kept;
+      }
+      kept = q;
+      last = e;
+      if (e < math::from_double<S>(kHandoverM)) {
+        return q;
+      }
+      const math::Pose<S> goal = model_fk(q) * x.inverse() * target;
+      const detail::SrsSetup<S> setup = model_.setup(goal, q);
+      detail::SrsCandidate<S> c = model_.previous_branch_at_previous_psi(setup, q);
+      if (!c.feasible) {
+        c = model_.best_in_intervals(setup, q);
+      }
+      if (!c.feasible) {
+        c = model_.previous_branch_at_previous_psi(setup, q, true);
+      }
+      q = c.q;
+    }
+    return q;
+  }
+
+  /// give_up_m > 0: a seed farther than that [m, weighted] is not refined (returned as it
+  /// is, with its errors).
+  IkResult<S, 7> refine(const math::Pose<S>& target, const Joints& seed, int& budget,
+                        S give_up_m = S(0)) const noexcept {
     // Levenberg-Marquardt-like damping (large far away, vanishing near the answer) so that
     // the last steps converge quadratically to working precision. A seed that ended within
     // kPolishRadiusM but not to tolerance gets kPolishIterations more steps. The errors come
     // from the step that found q converged, so a converged seed costs no extra FK.
     const DlsConfig<S> cfg{kIterations, math::from_double<S>(1e-6),
                            math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.3)};
-    const double c = is_double() ? 1e-13 : 2e-6;
+    const double c = is_double() ? kConvergeDouble : 2e-6;
     const IkTolerance<S> converge{math::from_double<S>(c), math::from_double<S>(c)};
     IkResult<S, 7> r;
     r.q = seed;
@@ -182,6 +250,8 @@ class G1ArmIk {
     }
     bool measured = false;
     int steps = 0;
+    const Joints start = r.q;
+    bool gave_up = false;
     const auto run = [&](int limit) {
       for (; steps < limit; ++steps) {
         --budget;
@@ -189,9 +259,18 @@ class G1ArmIk {
                                     r.orientation_error_rad, measured)) {
           return;
         }
+        if (steps == 0 && give_up_m > S(0) && weighted(r) > give_up_m) {
+          gave_up = true;
+          return;
+        }
       }
     };
     run(kIterations);
+    if (gave_up) {
+      r.q = start;
+      r.status = classify(r.position_error_m, r.orientation_error_rad, tolerance());
+      return r;
+    }
     if (!measured) {
       pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
     }

@@ -49,6 +49,30 @@ class SrsArmIk {
       r.q = c.q;
       pose_error(chain_, r.q, target, r.position_error_m, r.orientation_error_rad);
       r.status = classify(r.position_error_m, r.orientation_error_rad, tolerance());
+      // Near a singular wrist or a stretched elbow the closed form loses a few digits (an
+      // answer within kPolishRadiusM but not within tolerance(), or in float farther than
+      // kFloatPolishM from exact): a few Newton-like steps restore what they can. Such an
+      // answer, its position reached, is the nearest pose there is (it differs from the
+      // target by rounding alone): it is returned without the fallback below.
+      const bool rough = r.status != IkStatus::kSolved ||
+                         (!is_double() && weighted(r) > math::from_double<S>(kFloatPolishM));
+      if (!rough) {
+        return r;
+      }
+      if (weighted(r) < math::from_double<S>(kPolishRadiusM)) {
+        const DlsConfig<S> cfg{kNearIterations, math::from_double<S>(is_double() ? 1e-9 : 1e-6),
+                               math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.2)};
+        const double t = is_double() ? 1e-13 : 2e-6;
+        const IkTolerance<S> converge{math::from_double<S>(t), math::from_double<S>(t)};
+        const IkResult<S, 7> p =
+            dls_refine_adaptive(chain_, target, r.q, cfg, S(1), converge, tolerance());
+        if (better(p, r)) {
+          r = p;
+        }
+        if (r.status != IkStatus::kOutOfReach) {
+          return r;
+        }
+      }
       if (r.status == IkStatus::kSolved) {
         return r;
       }
@@ -96,12 +120,27 @@ class SrsArmIk {
   static constexpr double kFastPathRad = 0.35;
   /// Fixed DLS budget for targets no branch reaches.
   static constexpr int kPolishIterations = 24;
+  /// Steps that finish a closed-form answer within kPolishRadiusM [m, weighted] of the
+  /// target but not within tolerance().
+  static constexpr int kNearIterations = 10;
+  static constexpr double kPolishRadiusM = 1e-4;
+  static constexpr double kFloatPolishM = 5e-6;
   /// Position-only steps for a pose no branch reaches (dls_refine.hpp, position_refine).
   static constexpr int kReachIterations = 24;
   /// Weight of 1 rad of orientation error against position [m] when comparing answers.
   static constexpr double kOrientationScaleM = 0.2;
 
  private:
+  /// a is the better answer than b: a better status first (kSolved, then the position
+  /// reached, then kOutOfReach), then the smaller weighted error.
+  static bool better(const IkResult<S, 7>& a, const IkResult<S, 7>& b) noexcept {
+    const auto rank = [](IkStatus st) {
+      return st == IkStatus::kSolved ? 0 : (st == IkStatus::kOrientationUnreachable ? 1 : 2);
+    };
+    return rank(a.status) != rank(b.status) ? rank(a.status) < rank(b.status)
+                                            : weighted(a) < weighted(b);
+  }
+  static constexpr bool is_double() noexcept { return math::ScalarTraits<S>::kEpsilon < 1e-10; }
   static S weighted(const IkResult<S, 7>& r) noexcept {
     return r.position_error_m + math::from_double<S>(kOrientationScaleM) * r.orientation_error_rad;
   }

@@ -185,9 +185,13 @@ class SphericalTriple {
     return angles(m, p, sigma, prev, middle_angle(p, sigma, prev[1]));
   }
 
-  /// The middle angle alone (one acos), brought into its limits nearest prev.
+  /// The middle angle alone, brought into its limits nearest prev. |tb - phi0| is read as
+  /// atan2(|M hc x ha|, ha . M hc) (p[0], p[1] are the components of M hc across ha), not
+  /// acos(ha . M hc): near the singularity acos keeps only half the digits (1e-8 rad in
+  /// double, so a pose error of 5e-9 where the arm is straight), atan2 keeps them all.
   S middle_angle(const TripleForms<S>& p, S sigma, S prev) const noexcept {
-    return fit(phi0_ + sigma * math::safe_acos(math::clamp(p[2], S(-1), S(1))), 1, prev);
+    const S across = math::sqrt(p[0] * p[0] + p[1] * p[1]);
+    return fit(phi0_ + sigma * math::atan2(across, p[2]), 1, prev);
   }
 
   /// angles() with the middle angle already computed by middle_angle().

@@ -159,12 +159,14 @@ class SrsCore {
 
   /// q_prev's own branch (elbow nearest q_prev's, shoulder and wrist signs of q_prev) at
   /// psi = psi_prev: the fast path of continuous tracking, one evaluation. `feasible` is
-  /// false when that branch is not feasible there.
-  SrsCandidate<S> previous_branch_at_previous_psi(const SrsSetup<S>& s,
-                                                  const Joints& q_prev) const noexcept {
+  /// false when that branch is not feasible there; with `clamp_infeasible` that branch is
+  /// evaluated anyway (the elbow nearest q_prev's even when clamped) and its joints clamped
+  /// into the limits (G1's corrected-target steps).
+  SrsCandidate<S> previous_branch_at_previous_psi(const SrsSetup<S>& s, const Joints& q_prev,
+                                                  bool clamp_infeasible = false) const noexcept {
     const ElbowBranch<S>* e = nullptr;
     for (const ElbowBranch<S>& b : s.elbow) {
-      if (b.valid && b.exact &&
+      if (b.valid && (b.exact || clamp_infeasible) &&
           (e == nullptr || math::abs(b.q4 - q_prev[3]) < math::abs(e->q4 - q_prev[3]))) {
         e = &b;
       }
@@ -176,6 +178,9 @@ class SrsCore {
     const S sigma_w = wrist_.branch_of(q_prev[5]);
     const S sn = e->psi_prev_sin;
     const S cs = e->psi_prev_cos;
+    if (clamp_infeasible) {
+      return evaluate(*e, e->psi_prev, sigma_s, sigma_w, q_prev, nullptr, &sn, &cs);
+    }
     if (!shoulder_.feasible(forms_at(e->shoulder_forms, sn, cs), sigma_s) ||
         !wrist_.feasible(forms_at(e->wrist_forms, sn, cs), sigma_w)) {
       return SrsCandidate<S>{};
