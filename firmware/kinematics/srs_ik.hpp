@@ -60,7 +60,7 @@ class SrsArmIk {
         return r;
       }
       if (weighted(r) < math::from_double<S>(kPolishRadiusM)) {
-        const DlsConfig<S> cfg{kNearIterations, math::from_double<S>(is_double() ? 1e-9 : 1e-6),
+        const DlsConfig<S> cfg{kNearIterations, math::from_double<S>(1e-6),
                                math::from_double<S>(kOrientationScaleM), math::from_double<S>(0.2)};
         const double t = is_double() ? 1e-13 : 2e-6;
         const IkTolerance<S> converge{math::from_double<S>(t), math::from_double<S>(t)};
@@ -122,7 +122,7 @@ class SrsArmIk {
   static constexpr int kPolishIterations = 24;
   /// Steps that finish a closed-form answer within kPolishRadiusM [m, weighted] of the
   /// target but not within tolerance().
-  static constexpr int kNearIterations = 10;
+  static constexpr int kNearIterations = 4;
   static constexpr double kPolishRadiusM = 1e-4;
   static constexpr double kFloatPolishM = 5e-6;
   /// Position-only steps for a pose no branch reaches (dls_refine.hpp, position_refine).

@@ -10,7 +10,8 @@ set(_kinematics_tests
   published_fk_test.cpp
   ik_input_test.cpp
   subproblem_forms_test.cpp
-  out_of_reach_proof_test.cpp)
+  out_of_reach_proof_test.cpp
+  g1_ik_hard_test.cpp)
 set(_present)
 foreach(src ${_kinematics_tests})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})

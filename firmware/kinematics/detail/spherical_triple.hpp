@@ -177,9 +177,9 @@ class SphericalTriple {
   /// The three angles of branch sigma for the fixed rotation m (with its forms p), each
   /// brought into its limits by whole turns nearest `prev` where possible. Where the triple
   /// is singular (middle joint at phi0 or phi0 + pi: ha and hc aligned) only ta + tc or
-  /// ta - tc is defined; ta then keeps its previous value and tc takes the rest, so the
-  /// rotation stays exact. tc is always read from the residual when the forms are poorly
-  /// conditioned, for the same reason.
+  /// ta - tc is defined; of those splits the one within the limits and nearest prev is
+  /// taken (split_nearest), so the rotation stays exact and nothing jumps. tc is always
+  /// read from the residual when the forms are poorly conditioned, for the same reason.
   std::array<S, 3> angles(const math::Mat3<S>& m, const TripleForms<S>& p, S sigma,
                           const std::array<S, 3>& prev) const noexcept {
     return angles(m, p, sigma, prev, middle_angle(p, sigma, prev[1]));
@@ -225,7 +225,30 @@ class SphericalTriple {
     } else {
       t[2] = fit(math::atan2(sigma * p[3], -sigma * p[4]), 2, prev[2]);
     }
+    if (s_alpha < singular) {
+      split_nearest(d, prev, t);
+    }
     return t;
+  }
+
+  /// At the singularity M = rot(ha, ta + k tc) rot(hb, tb) with k = sign(ha . M hc): every
+  /// (ta + u, tc - k u) is the same rotation. Picks the u that puts (ta, tc) nearest
+  /// (prev[0], prev[2]), within both joints' limits where the limits allow it.
+  void split_nearest(S d, const std::array<S, 3>& prev, std::array<S, 3>& t) const noexcept {
+    const S k = d < S(0) ? S(-1) : S(1);
+    S u = ((prev[0] - t[0]) - k * (prev[2] - t[2])) / S(2);
+    // Limits on u from ta + u in [lower0, upper0] and tc - k u in [lower2, upper2].
+    S lo = lower_[0] - t[0];
+    S hi = upper_[0] - t[0];
+    const S a = k > S(0) ? t[2] - upper_[2] : lower_[2] - t[2];
+    const S b = k > S(0) ? t[2] - lower_[2] : upper_[2] - t[2];
+    lo = math::max(lo, a);
+    hi = math::min(hi, b);
+    if (!(hi < lo)) {
+      u = math::clamp(u, lo, hi);
+      t[0] += u;
+      t[2] -= k * u;
+    }
   }
 
   /// The branch sign that describes angles t (for reading the branch of q_prev).
