@@ -29,7 +29,7 @@ class G1ArmIk {
   /// DLS steps from each seed.
   static constexpr int kIterations = 16;
   /// Extra steps for a seed that ended within kPolishRadiusM [m, weighted] of the target.
-  static constexpr int kPolishIterations = 32;
+  static constexpr int kPolishIterations = 16;
   static constexpr double kPolishRadiusM = 1e-3;
   /// The refinement stops within this [m and rad] in double: a quarter of tolerance(), so
   /// that the quadratic convergence's last step (1e-11 -> 1e-16) is not paid for.
@@ -39,11 +39,13 @@ class G1ArmIk {
   /// Seeds at most: q_prev, then 8 branches at kPsiSeeds arm angles.
   static constexpr int kMaxSeeds = 1 + 8 * kPsiSeeds;
   /// The cap on the work: DLS steps over all seeds of one solve.
-  static constexpr int kMaxIterations = 1200;
+  static constexpr int kMaxIterations = 800;
   /// Corrected-target model solves per seed (corrected()), and the weighted error [m] below
   /// which the DLS takes over.
   static constexpr int kCorrections = 4;
   static constexpr double kHandoverM = 1e-4;
+  /// What one corrected-target model solve counts against kMaxIterations [DLS steps].
+  static constexpr int kCorrectionCost = 4;
   /// Position-only steps for a pose not reached (dls_refine.hpp, position_refine).
   static constexpr int kReachIterations = 24;
   /// q_prev seeds the refinement directly when its pose is this near the target
@@ -125,7 +127,7 @@ class G1ArmIk {
     if (!c.feasible) {
       c = model_.least_violating(setup, q0);
     }
-    if (attempt(corrected(target, c.q))) {
+    if (attempt(c.q) || attempt(corrected(target, c.q, budget))) {
       return best;
     }
     std::array<detail::SrsCandidate<S>, 8> seeds{};
@@ -135,7 +137,7 @@ class G1ArmIk {
       if (!sd.feasible || budget <= 0) {
         break;
       }
-      if (sd.q != c.q && attempt(corrected(target, sd.q))) {
+      if (sd.q != c.q && attempt(corrected(target, sd.q, budget))) {
         return best;
       }
     }
@@ -201,7 +203,7 @@ class G1ArmIk {
   /// exact chain's). The offsets are small against the arm, so each step shrinks the error
   /// about tenfold; it stops below kHandoverM (the DLS takes over), when the error grows,
   /// or when the corrected target has no feasible branch.
-  Joints corrected(const math::Pose<S>& target, Joints q) const noexcept {
+  Joints corrected(const math::Pose<S>& target, Joints q, int& budget) const noexcept {
     S last = S(0);
     Joints kept = q;
     for (int k = 0; k < kCorrections; ++k) {
@@ -217,6 +219,7 @@ class G1ArmIk {
       if (e < math::from_double<S>(kHandoverM)) {
         return q;
       }
+      budget -= kCorrectionCost;
       const math::Pose<S> goal = model_fk(q) * x.inverse() * target;
       const detail::SrsSetup<S> setup = model_.setup(goal, q);
       detail::SrsCandidate<S> c = model_.previous_branch_at_previous_psi(setup, q);
