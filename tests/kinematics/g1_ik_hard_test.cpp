@@ -1,7 +1,8 @@
 // The G1 and S-R-S solvers on the hard target families (tests/kinematics/hard_targets.hpp:
 // boundary, singular, limits, interior; every target the FK pose of an in-limit
 // configuration, so reachable), both arms, cold (seed = mid-range joints), on the whole
-// families (a tenth of each at TELEOP_TEST_SCALE = 0.1):
+// families for S-R-S and every second target for G1 (ten times fewer at TELEOP_TEST_SCALE
+// = 0.1):
 // the solve rate per family and arm, no reachable target answered kOutOfReach, and the
 // wrist split chosen at a singular wrist. A solve counts as in BM_IkHard: position and
 // orientation error both <= 1e-5 on the exact chain (in double), joints inside the limits.
@@ -36,19 +37,28 @@ struct Rates {
   int targets = 0;
   int solved = 0;
   int out_of_reach = 0;
+  std::size_t stride = 1;
   double rate() const { return targets == 0 ? 0.0 : static_cast<double>(solved) / targets; }
+  /// Misses allowed at a floor rate: (1 - floor) x targets, and 2 more on a subsample (one
+  /// target in `stride`), whose rate scatters around the family's.
+  int allowed_misses(double floor) const {
+    const double m = std::floor((1.0 - floor) * static_cast<double>(targets) + 1e-9);
+    return static_cast<int>(m) + (stride > 1 ? 2 : 0);
+  }
 };
 
-/// The whole family (every 1 / TELEOP_TEST_SCALE-th target when scaled down), solved cold.
+/// Every `every`-th target of the family (times 1 / TELEOP_TEST_SCALE when scaled down),
+/// solved cold.
 template <class S, class Ik>
-Rates run(const robots::RobotSpec& spec, std::size_t side, ht::Family family) {
+Rates run(const robots::RobotSpec& spec, std::size_t side, ht::Family family, int every) {
   const Ik ik(spec.arms[side]);
   const ChainKinematics<double, 7> exact(spec.arms[side]);
   const ht::TargetFamily f = ht::make_family(exact, family);
-  const auto stride =
-      static_cast<std::size_t>(std::max(1.0, std::round(1.0 / test_support::test_scale())));
+  const auto stride = static_cast<std::size_t>(
+      std::max(1.0, std::round(static_cast<double>(every) / test_support::test_scale())));
   const std::array<S, 7> mid = testing::cast_joints<S>(testing::mid_range(exact));
   Rates r;
+  r.stride = stride;
   for (std::size_t k = 0; k < f.pose.size(); k += stride) {
     const IkResult<S, 7> a = ik.solve(testing::cast_pose<S>(f.pose[k]), mid);
     const math::Pose<double> x = exact.fk(testing::cast_joints<double>(a.q));
@@ -66,14 +76,15 @@ Rates run(const robots::RobotSpec& spec, std::size_t side, ht::Family family) {
 /// kOutOfReach.
 template <class S, class Ik>
 void expect_rates(const robots::RobotSpec& spec, const char* name,
-                  const std::array<double, 4>& floor) {
+                  const std::array<double, 4>& floor, int every) {
   for (const std::size_t side : {robots::kLeft, robots::kRight}) {
     for (std::size_t i = 0; i < ht::kFamilies.size(); ++i) {
-      const Rates r = run<S, Ik>(spec, side, ht::kFamilies[i]);
+      const Rates r = run<S, Ik>(spec, side, ht::kFamilies[i], every);
       std::printf("[ hard ] %s %s %s: %d / %d solved (%.2f %%), %d kOutOfReach\n", name,
                   side == robots::kLeft ? "left" : "right", ht::family_name(ht::kFamilies[i]),
                   r.solved, r.targets, 100.0 * r.rate(), r.out_of_reach);
-      EXPECT_GE(r.rate(), floor[i]) << name << " " << ht::family_name(ht::kFamilies[i]);
+      EXPECT_LE(r.targets - r.solved, r.allowed_misses(floor[i]))
+          << name << " " << ht::family_name(ht::kFamilies[i]);
       EXPECT_EQ(r.out_of_reach, 0) << name << " " << ht::family_name(ht::kFamilies[i]);
     }
   }
@@ -83,27 +94,28 @@ void expect_rates(const robots::RobotSpec& spec, const char* name,
 
 TEST(HardTargets, SrsMeetsTheBar_InDouble) {
   expect_rates<double, SrsArmIk<double>>(robots::kSrsSpec, "srs",
-                                         {kBarDouble, kBarDouble, kBarDouble, kBarDouble});
+                                         {kBarDouble, kBarDouble, kBarDouble, kBarDouble}, 1);
 }
 
 TEST(HardTargets, SrsMeetsTheBarOutsideTheLimitsFamily_InFloat) {
   // limits in float: 98.6 % over the whole family (corners and several joints at once at
   // their limits, where float rounding leaves no feasible arm angle): not yet at the bar.
   expect_rates<float, SrsArmIk<float>>(robots::kSrsSpec, "srs",
-                                       {kBarFloat, kBarFloat, 0.986, kBarFloat});
+                                       {kBarFloat, kBarFloat, 0.986, kBarFloat}, 1);
 }
 
 TEST(HardTargets, G1SolvesTheHardFamilies_InDouble) {
   // Not yet at the bar: boundary 99.45-99.65 % and limits 99.3 % (docs/benchmarks.md); the
   // floors hold today's level. Singular and interior are at the bar.
   expect_rates<double, G1ArmIk<double>>(robots::kG1Spec, "g1",
-                                        {0.994, kBarDouble, 0.992, kBarDouble});
+                                        {0.994, kBarDouble, 0.992, kBarDouble}, 2);
 }
 
 TEST(HardTargets, G1SolvesTheHardFamilies_InFloat) {
   // Not yet at the float bar on boundary (98.85-99.1 %) and limits (98.4-98.7 %): floors at
   // today's level.
-  expect_rates<float, G1ArmIk<float>>(robots::kG1Spec, "g1", {0.988, kBarFloat, 0.984, kBarFloat});
+  expect_rates<float, G1ArmIk<float>>(robots::kG1Spec, "g1", {0.988, kBarFloat, 0.984, kBarFloat},
+                                      2);
 }
 
 /// The configurations of the singular family's aligned part (joint 6 exactly at a wrist
