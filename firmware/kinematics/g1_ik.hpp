@@ -6,8 +6,11 @@
 // squares refinement with joint limits brings onto the exact chain. Seeds, in this order,
 // until one converges: q_prev itself when its pose is near the target (tracking), the model's
 // closed-form choice (branch nearest q_prev, psi nearest psi_prev inside the feasible
-// intervals), then all 8 model branches at psi_prev, psi_prev +- pi/2 and psi_prev + pi.
-// Worst case: kMaxSeeds x (kIterations + kPolishIterations) DLS steps, no randomness.
+// intervals), raw and then corrected (the model solved again for a target corrected by the
+// model's error at that answer), the other feasible model branches at their own psi,
+// corrected, then all 8 model branches at psi_prev, psi_prev +- pi/2 and psi_prev + pi.
+// Worst case: kMaxIterations DLS steps (corrections counted), then kReachIterations x 3
+// position-only steps when nothing converged; no randomness.
 // docs/ik.md.
 
 #include <array>
