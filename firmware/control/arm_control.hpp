@@ -56,7 +56,9 @@ class ArmController {
         schedule_(spec.arms[side], steps(spec, side, p.arm_velocity_scale, period_s),
                   math::from_double<S>(p.arm_max_ik_jump_rad),
                   p.arm_ik_period_ticks < 1 ? 1 : p.arm_ik_period_ticks,
-                  p.arm_ik_work_per_tick < 0 ? 0 : p.arm_ik_work_per_tick),
+                  p.arm_ik_work_per_tick < 0 ? 0 : p.arm_ik_work_per_tick,
+                  math::from_double<S>(p.arm_catch_up_mps * period_s *
+                                       (p.arm_ik_period_ticks < 1 ? 1 : p.arm_ik_period_ticks))),
         homing_(home_pose(spec, side, schedule_.ik().chain()),
                 steps(spec, side, p.home_velocity_scale, period_s)),
         forward_extension_(p.extension_measure == ExtensionMeasure::kForward),

@@ -5,6 +5,15 @@
 // the command glides toward the goal in equal steps until the next answer is due, each joint
 // within its speed and soft limits. The safety envelope of an answer (invalid, out of reach
 // and no closer, or a branch jump) lives here, in accept().
+//
+// Catch-up: a hand that the command lags by more than one catch-up step (a fast hand) is
+// not solved at once; the solve's target is a waypoint one step from the command's pose
+// toward the hand, seeded by the command, and the command glides toward that answer with
+// its steps scaled as a whole (direction kept) to the speed limits. So the tool follows the
+// Cartesian line toward the hand, never a long joint-space line, and the branch-jump test
+// still applies to every answer. One solve an IK tick, as without it; a search that took
+// several IK ticks makes the next step as many steps long, so the arm keeps moving
+// meanwhile.
 
 #include <array>
 #include <cstddef>
@@ -12,6 +21,7 @@
 #include "firmware/control/arm_ik_concept.hpp"
 #include "firmware/kinematics/dls_refine.hpp"
 #include "firmware/kinematics/ik_result.hpp"
+#include "firmware/math/rotation.hpp"
 
 namespace teleop::control {
 
@@ -44,14 +54,16 @@ class ArmIkSchedule {
 
   /// `max_step`: per-joint speed limit [rad per tick]; `ik_jump_rad`: the largest accepted
   /// joint change of an answer; `ik_period`: ticks per IK tick (>= 1); `ik_work`: work units
-  /// per IK tick (0: unbounded).
+  /// per IK tick (0: unbounded); `catch_up_step`: the catch-up step [m, plus 0.1 m per rad
+  /// of orientation] per IK tick (0: off, every solve is the hand itself).
   ArmIkSchedule(const kinematics::ArmSpec& spec, const Joints& max_step, S ik_jump_rad,
-                int ik_period, int ik_work) noexcept
+                int ik_period, int ik_work, S catch_up_step = S(0)) noexcept
       : ik_(spec),
         max_step_(max_step),
         ik_jump_(ik_jump_rad),
         ik_period_(ik_period),
-        ik_work_(ik_work) {}
+        ik_work_(ik_work),
+        catch_up_step_(catch_up_step) {}
 
   /// Whatever was under way stops: the rest of the glide belongs to a motion the operator
   /// let go of.
@@ -61,6 +73,11 @@ class ArmIkSchedule {
     glide_left_ = 0;
     last_status_ = kinematics::IkStatus::kSolved;
     last_reach_ = false;
+    on_goal_pose_ = false;
+    waypoint_ = false;
+    line_ = false;
+    search_ticks_ = 0;
+    last_search_ticks_ = 1;
   }
 
   /// One engaged tick for command `q`. `make_target()` gives the hand target in the torso
@@ -79,6 +96,10 @@ class ArmIkSchedule {
   }
 
   const Ik& ik() const noexcept { return ik_; }
+  /// The latest (or pending) solve's target: the hand, or a catch-up waypoint toward it.
+  const math::Pose<S>& solve_target() const noexcept { return target_; }
+  /// True when that target is a catch-up waypoint.
+  bool catching_up() const noexcept { return waypoint_; }
 
  private:
   static constexpr bool kSliced = SlicedIk<Ik, S>;
@@ -88,9 +109,11 @@ class ArmIkSchedule {
   void solve_tick(const TargetFn& make_target, const Joints& q) noexcept {
     if constexpr (kSliced) {
       if (!pending_) {
-        target_ = make_target();
+        begin(make_target(), q);
         ik_.start(target_, q, job_);
+        search_ticks_ = 0;
       }
+      ++search_ticks_;
       bool done = ik_.resume(job_, ik_work_);
       if (!done && ik_.has_answer(job_)) {
         ik_.conclude(job_);  // the budget is spent, but the answer in hand solves the target
@@ -98,33 +121,92 @@ class ArmIkSchedule {
       }
       pending_ = !done;
       if (done) {
+        last_search_ticks_ = search_ticks_;
         accept(job_.result(), q);
       }
     } else {
-      target_ = make_target();
+      begin(make_target(), q);
       accept(ik_.solve(target_, q), q);
     }
   }
 
+  /// Sets a new solve's target: the hand itself, or, when the hand is more than one
+  /// catch-up step from the command's pose, the waypoint one step along the line from that
+  /// pose toward it (position linear, orientation about one axis, in the same proportion).
+  void begin(const math::Pose<S>& hand, const Joints& q) noexcept {
+    waypoint_ = false;
+    if (!(S(0) < catch_up_step_)) {
+      target_ = hand;
+      hand_ = hand;
+      return;
+    }
+    // The command's pose: the last target itself when the command sits on its solved
+    // answer (no FK on a tracking tick), else its FK.
+    const math::Pose<S> from = on_goal_pose_ && has_goal_ && q == goal_ ? target_ : ik_.chain().fk(q);
+    target_ = hand;
+    hand_ = hand;
+    // As far as the arm could go at catch-up speed during the next search, taken to last
+    // as long as the previous one (at most kMaxStretch IK ticks).
+    const S step = catch_up_step_ * S(last_search_ticks_ < kMaxStretch ? last_search_ticks_
+                                                                          : kMaxStretch);
+    const math::Vec3<S> dp = hand.translation - from.translation;
+    const S lp = math::norm(dp);
+    // The angle is at most 3.4 x the largest entry of the rotations' difference: a cheap
+    // test first, so a tracking tick does not pay for the rotation's logarithm.
+    S e = S(0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        e = math::max(e, math::abs(hand.rotation(i, j) - from.rotation(i, j)));
+      }
+    }
+    if (!(step < lp + kReachWeight() * S(4) * e)) {
+      return;
+    }
+    const math::Vec3<S> rv =
+        math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation));
+    const S lo = math::norm(rv);
+    const S cost = lp + kReachWeight() * lo;
+    if (!(step < cost)) {
+      return;
+    }
+    const S t = step / cost;
+    target_.translation = from.translation + dp * t;
+    if (math::from_double<S>(1e-3) < lo) {
+      target_.rotation = from.rotation * math::axis_angle_to_matrix<S>(rv / lo, lo * t);
+    }
+    waypoint_ = true;
+  }
+
+  static S kReachWeight() noexcept { return math::from_double<S>(0.1); }  // 0.1 m per rad
+
   /// An answer becomes the goal unless it is invalid, moves the hand no closer than the
-  /// current command (out of reach), or jumps (a branch switch).
+  /// current command (out of reach), or jumps (a branch switch). The glide toward a
+  /// catch-up answer keeps its direction.
   void accept(const kinematics::IkResult<S, kN>& r, const Joints& q) noexcept {
     last_status_ = r.status;
     last_reach_ = true;
     glide_left_ = 0;
     has_goal_ = false;
+    on_goal_pose_ = false;
+    line_ = false;
     if (r.status == kinematics::IkStatus::kInvalidInput) {
       return;
     }
     if (r.status != kinematics::IkStatus::kSolved) {
       // Follow the solver's nearest pose only while it brings the hand closer than the
       // current command does: a target beyond reach gives a still arm, never one that
-      // chatters between nearest-pose answers.
+      // chatters between nearest-pose answers. A waypoint's answer counts by how near it
+      // brings the hand itself.
       S now_p = S(0);
       S now_o = S(0);
-      kinematics::pose_error(ik_.chain(), q, target_, now_p, now_o);
-      const S w = math::from_double<S>(0.1);  // 0.1 m per rad
-      if (!(r.position_error_m + w * r.orientation_error_rad < now_p + w * now_o)) {
+      kinematics::pose_error(ik_.chain(), q, hand_, now_p, now_o);
+      S ans_p = r.position_error_m;
+      S ans_o = r.orientation_error_rad;
+      if (waypoint_) {
+        kinematics::pose_error(ik_.chain(), r.q, hand_, ans_p, ans_o);
+      }
+      const S w = kReachWeight();
+      if (!(ans_p + w * ans_o < now_p + w * now_o)) {
         return;
       }
     }
@@ -135,6 +217,8 @@ class ArmIkSchedule {
     }
     last_reach_ = r.status != kinematics::IkStatus::kSolved;
     goal_ = r.q;
+    line_ = waypoint_;
+    on_goal_pose_ = r.status == kinematics::IkStatus::kSolved;
     has_goal_ = true;
     glide_left_ = ik_period_;
   }
@@ -150,12 +234,32 @@ class ArmIkSchedule {
       }
       glide_left_ = 1;
     }
-    bool limited = false;
+    Joints d{};
     for (std::size_t j = 0; j < kN; ++j) {
       const S way = goal_[j] - q[j];
-      const S d = glide_left_ == 1 ? way : way / S(glide_left_);
-      const S dc = math::clamp(d, -max_step_[j], max_step_[j]);
-      limited = limited || dc != d;
+      d[j] = glide_left_ == 1 ? way : way / S(glide_left_);
+    }
+    bool limited = false;
+    if (line_) {
+      // Toward a catch-up answer the step is scaled as a whole, so the tool stays on the
+      // waypoint's line to first order; clamping each joint on its own would turn it off.
+      S s = S(1);
+      for (std::size_t j = 0; j < kN; ++j) {
+        const S a = math::abs(d[j]);
+        if (max_step_[j] < a * s) {
+          s = max_step_[j] / a;
+        }
+      }
+      if (s < S(1)) {
+        limited = true;
+        for (S& dj : d) {
+          dj = dj * s;
+        }
+      }
+    }
+    for (std::size_t j = 0; j < kN; ++j) {
+      const S dc = math::clamp(d[j], -max_step_[j], max_step_[j]);  // and always per joint
+      limited = limited || dc != d[j];
       q[j] = math::clamp(q[j] + dc, ik_.chain().lower(j), ik_.chain().upper(j));
     }
     --glide_left_;
@@ -169,7 +273,15 @@ class ArmIkSchedule {
   int ik_work_;             ///< work units per IK tick (0: unbounded)
   Job job_{};               ///< the solve's search state (sliced solvers; off the stack)
   bool pending_ = false;    ///< job_ continues on the next IK tick
-  math::Pose<S> target_{};  ///< the hand target of the latest (or pending) solve
+  S catch_up_step_;         ///< [m + 0.1 m/rad] per IK tick; 0: off
+  math::Pose<S> target_{};  ///< the latest (or pending) solve's target: hand or waypoint
+  math::Pose<S> hand_{};    ///< the hand target that solve started from
+  bool waypoint_ = false;   ///< target_ is a catch-up waypoint short of hand_
+  bool line_ = false;       ///< the goal is a catch-up answer: glide with the direction kept
+  int search_ticks_ = 0;       ///< IK ticks the current search has run
+  int last_search_ticks_ = 1;  ///< IK ticks the last finished search took
+  static constexpr int kMaxStretch = 8;  ///< longest catch-up step, in steps
+  bool on_goal_pose_ = false;  ///< goal_ is target_'s exact answer (FK(goal_) ~ target_)
   Joints goal_{};           ///< the accepted answer the command glides toward
   bool has_goal_ = false;   ///< goal_ is the latest solve's accepted answer
   int glide_left_ = 0;      ///< ticks of the glide still to go

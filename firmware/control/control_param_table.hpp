@@ -104,6 +104,9 @@ inline constexpr std::array kControlParamTable{
     TELEOP_PARAM_D(
         arm_max_ik_jump_rad, "rad", 0.05, 3.2,
         "an IK answer moving a joint more is a branch switch: held (the released code's pi/3)"),
+    TELEOP_PARAM_D(
+        arm_catch_up_mps, "m/s", 0.0, 10.0,
+        "a lagging arm follows the hand along its Cartesian path at up to this; 0 = off"),
     TELEOP_PARAM_D(home_velocity_scale, "-", 0.05, 1.0,
                    "homing is unsupervised motion: a share of the joint velocity limit"),
     TELEOP_PARAM_E(

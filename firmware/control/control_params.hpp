@@ -55,6 +55,11 @@ struct ControlParams {
   double arm_motion_scale = 1.0;                    ///< hand motion = scale * controller motion
   double arm_velocity_scale = 1.0;                  ///< joint speed cap = scale * URDF max velocity
   double arm_max_ik_jump_rad = 1.0471975511965976;  ///< IK answer jumping more: rejected [rad]
+  /// Catch-up speed [m/s, 0.1 m per rad of orientation]: a hand farther from the command's
+  /// pose than this x one IK period is solved not at once but one waypoint an IK tick along
+  /// the line from the command's pose toward it, so a lagging arm follows the hand's
+  /// Cartesian path instead of a straight joint-space line (ArmIkSchedule). 0: off.
+  double arm_catch_up_mps = 2.0;
   double home_velocity_scale = 0.5;                 ///< homing joint speed = scale * max velocity
   ExtensionMeasure extension_measure = ExtensionMeasure::kEuclidean;
   double delta_arm_m = 0.7;                   ///< extension warning and damping threshold (Table I)

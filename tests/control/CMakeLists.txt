@@ -6,6 +6,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   head_test.cpp
   arm_test.cpp
   arm_schedule_test.cpp
+  fast_hand_test.cpp
   torso_base_test.cpp
   device_assist_test.cpp
   safety_test.cpp
@@ -18,6 +19,7 @@ teleop_add_test(test_control EMBEDDED SOURCES
   blocks/arm_ik_schedule_test.cpp
   blocks/arm_ik_schedule_sliced_test.cpp
   blocks/arm_ik_schedule_tiago_test.cpp
+  blocks/arm_ik_schedule_catch_up_test.cpp
   blocks/arm_homing_test.cpp
   blocks/torso_controller_test.cpp
   blocks/base_controller_test.cpp

@@ -163,8 +163,12 @@ TEST(ArmSchedule, StarvedBudget_PendingArmClosesOnItsLastAnswer_AndCatchesUp) {
 
 TEST(ArmSchedule, PausingDropsAPendingSolve) {
   // A solve pending when the clutch pauses the arm is dropped: the paused arm is still and
-  // reports no IK status of its own; re-engaging starts from the current command.
-  Loop<double> loop(kStarved);
+  // reports no IK status of its own; re-engaging starts from the current command. Without
+  // catch-up waypoints (their warm answers seldom leave a search pending), the hand itself
+  // is solved.
+  ControlParams p = kStarved;
+  p.arm_catch_up_mps = 0.0;
+  Loop<double> loop(p);
   engage_both(loop);
   bool saw_pending = false;
   for (int k = 0; k < 20 && !saw_pending; ++k) {

@@ -16,6 +16,7 @@ teleop_add_test(test_host_sim SOURCES
 target_compile_definitions(test_host_sim PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 teleop_add_test(test_host_sim_scenes TIMEOUT 900 SOURCES
   scenes_test.cpp
+  fast_swing_test.cpp
   determinism_test.cpp
   render_caches_env.cpp
   LIBS teleop_host_sim)

@@ -41,6 +41,7 @@ struct IkScript {
   int concludes = 0;
   int last_budget = -1;
   std::array<S, kJoints> last_seed{};
+  math::Pose<S> last_target{};  ///< the target of the latest solve() / start()
 };
 
 template <class S>
@@ -57,11 +58,12 @@ class ScriptedIk {
 
   explicit ScriptedIk(const kinematics::ArmSpec& spec) noexcept : chain_(spec) {}
 
-  kinematics::IkResult<S, kJoints> solve(const math::Pose<S>& /*target*/,
+  kinematics::IkResult<S, kJoints> solve(const math::Pose<S>& target,
                                          const Joints& q_prev) const noexcept {
     IkScript<S>& s = ik_script<S>();
     ++s.solves;
     s.last_seed = q_prev;
+    s.last_target = target;
     return s.answer;
   }
 
@@ -87,10 +89,11 @@ class SlicedScriptedIk : public ScriptedIk<S> {
 
   using ScriptedIk<S>::ScriptedIk;
 
-  void start(const math::Pose<S>& /*target*/, const Joints& q_prev, Job& job) const noexcept {
+  void start(const math::Pose<S>& target, const Joints& q_prev, Job& job) const noexcept {
     IkScript<S>& s = ik_script<S>();
     ++s.solves;
     s.last_seed = q_prev;
+    s.last_target = target;
     job.left = s.steps;
     job.done = 0;
     job.r = s.answer;
@@ -135,14 +138,16 @@ kinematics::IkResult<S, kJoints> answer(const Joints<S>& q,
   return {q, st, c<S>(pos_err), c<S>(rot_err)};
 }
 
-/// Max step 0.125 rad per tick on every joint, ik_jump 0.5 rad.
+/// Max step 0.125 rad per tick on every joint, ik_jump 0.5 rad, catch-up off unless given
+/// (its step [m + 0.1 m/rad] per IK tick).
 template <class S = double, class Ik = ScriptedIk<S>>
 ArmIkSchedule<S, Ik> schedule(int period = 1, int work = 0, double max_step = 0.125,
-                              const kinematics::ArmSpec& spec = kPointArm) {
+                              const kinematics::ArmSpec& spec = kPointArm,
+                              double catch_up_step = 0.0) {
   Joints<S> steps{};
   steps.fill(c<S>(max_step));
   ik_script<S>() = {};
-  return ArmIkSchedule<S, Ik>(spec, steps, c<S>(0.5), period, work);
+  return ArmIkSchedule<S, Ik>(spec, steps, c<S>(0.5), period, work, c<S>(catch_up_step));
 }
 
 /// The hand target: 0.25 m from the point arm's tool, identity rotation; counts its calls.
