@@ -130,8 +130,8 @@ class ArmIkSchedule {
     }
   }
 
-  /// Sets a new solve's target: the hand itself, or, when the hand is more than one
-  /// catch-up step from the command's pose, the waypoint one step along the line from that
+  /// Sets a new solve's target: the hand itself, or, when the hand is more than kDirectM
+  /// (and one catch-up step) from the command's pose, the waypoint one step along the line from that
   /// pose toward it (position linear, orientation about one axis, in the same proportion).
   void begin(const math::Pose<S>& hand, const Joints& q) noexcept {
     waypoint_ = false;
@@ -159,14 +159,18 @@ class ArmIkSchedule {
         e = math::max(e, math::abs(hand.rotation(i, j) - from.rotation(i, j)));
       }
     }
-    if (!(step < lp + kReachWeight() * S(4) * e)) {
+    // A hand within kDirectM is solved itself: over so short a way the joint-space glide
+    // stays within a millimetre or so of the Cartesian line, and the solver's own choice of
+    // redundancy for the hand (q1 along its band) keeps a slow hand's arm as quick as ever.
+    const S direct = math::max(step, math::from_double<S>(kDirectM));
+    if (!(direct < lp + kReachWeight() * S(4) * e)) {
       return;
     }
     const math::Vec3<S> rv =
         math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation));
     const S lo = math::norm(rv);
     const S cost = lp + kReachWeight() * lo;
-    if (!(step < cost)) {
+    if (!(direct < cost)) {
       return;
     }
     const S t = step / cost;
@@ -281,6 +285,8 @@ class ArmIkSchedule {
   int search_ticks_ = 0;       ///< IK ticks the current search has run
   int last_search_ticks_ = 1;  ///< IK ticks the last finished search took
   static constexpr int kMaxStretch = 8;  ///< longest catch-up step, in steps
+  /// [m + 0.1 m/rad] a lag up to this is solved at the hand itself (no waypoint)
+  static constexpr double kDirectM = 0.02;
   bool on_goal_pose_ = false;  ///< goal_ is target_'s exact answer (FK(goal_) ~ target_)
   Joints goal_{};           ///< the accepted answer the command glides toward
   bool has_goal_ = false;   ///< goal_ is the latest solve's accepted answer

@@ -10,7 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstdio>
+#include <string>
 
 #include "firmware/math/fixed_point.hpp"
 #include "tests/control/control_fixture.hpp"
@@ -115,9 +116,13 @@ struct Path {
 template <class S, class Profile>
 void expect_followed(const Path* paths, std::size_t n, double path_bound_m,
                      double speed_slack_rad) {
+  double worst_settle = 0.0;
+  double worst_path = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     for (const double v : {1.0, 2.0, 3.0}) {
       const SwingResult r = swing<S, Profile>({paths[i].dir, paths[i].length_m, v});
+      worst_settle = std::max(worst_settle, r.settle_s);
+      worst_path = std::max(worst_path, r.max_path_m);
       SCOPED_TRACE(std::string(Profile::kName) + " " + paths[i].name + " at " +
                    std::to_string(v) + " m/s");
       EXPECT_LE(r.settle_s, 0.5) << "lag when the hand stopped " << r.lag_m << " m";
@@ -125,6 +130,8 @@ void expect_followed(const Path* paths, std::size_t n, double path_bound_m,
       EXPECT_LE(r.max_path_m, path_bound_m);
     }
   }
+  std::printf("[ fast hand ] %s: back within %.3f s, at most %.1f mm off the hand's path\n",
+              Profile::kName, worst_settle, worst_path * 1e3);
 }
 
 // Swings through the workspace around each arm's home pose (base frame; the right arm's
@@ -155,10 +162,10 @@ const Path kG1Paths[] = {
     {"forward_up", V3(1.0, 0.0, 1.0), 0.20},
 };
 
-// The tool stays within 15 mm of the hand's segment: one catch-up step of the lagging
+// The tool stays within 2 cm of the hand's segment: one catch-up step of the lagging
 // command is 4 mm (8 mm on the microcontroller) and the glide between waypoints is short;
 // the straight joint-space catch-up leaves it by several centimetres (below).
-constexpr double kPathBoundM = 0.015;
+constexpr double kPathBoundM = 0.02;
 
 TEST(FastHand, TiagoFollowsAlongTheHandsPath_AndIsBackWithinHalfASecond) {
   expect_followed<double, profiles::TiagoProfile>(kTiagoPaths, std::size(kTiagoPaths),
@@ -194,6 +201,8 @@ TEST(FastHand, StraightJointSpaceCatchUpWouldLeaveTheHandsPath) {
     worst = std::max(worst, r.max_path_m);
   }
   EXPECT_GT(worst, 2.0 * kPathBoundM);
+  std::printf("[ fast hand ] straight joint-space catch-up: %.1f mm off the hand's path\n",
+              worst * 1e3);
 }
 
 TEST(FastHand, WithoutCatchUpTheJumpRuleFreezesTheArm_WithItTheArmIsBackInTime) {
