@@ -6,8 +6,8 @@
 // within its speed and soft limits. The safety envelope of an answer (invalid, out of reach
 // and no closer, or a branch jump) lives here, in accept().
 //
-// Catch-up: a hand that the command lags by more than one catch-up step (a fast hand) is
-// not solved at once; the solve's target is a waypoint one step from the command's pose
+// Catch-up: a hand that the command lags by more than kDirectM (a fast hand) is not
+// solved at once; the solve's target is a waypoint one step from the command's pose
 // toward the hand, seeded by the command, and the command glides toward that answer with
 // its steps scaled as a whole (direction kept) to the speed limits. So the tool follows the
 // Cartesian line toward the hand, never a long joint-space line, and the branch-jump test

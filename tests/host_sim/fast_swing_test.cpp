@@ -2,8 +2,9 @@
 // where the scene starts it and swings the controller straight at 1, 2 and 3 m/s (sampled
 // at the rig's 90 Hz, as the scripted operators are), then holds it still. The simulated
 // gripper must be within 1 cm of where the hand went within 0.5 s of the hand stopping,
-// and, where the hand's own path keeps clear of the scene's objects, knock nothing over
-// on its way (the catch-up follows the hand's path, not a joint-space line through them).
+// stay within 2 cm of the hand's straight path on its way (the catch-up follows the
+// hand's path, not a joint-space line), and, where that path keeps clear of the scene's
+// objects, knock nothing over.
 
 #include <gtest/gtest.h>
 
@@ -108,11 +109,13 @@ void PrintTo(const Case& c, std::ostream* os) {
   *os << c.scene << " / " << c.swing;
 }
 
+/// 20 cm swings from the arm's start pose, the hand's orientation held (the swings of
+/// tests/control/fast_hand_test.cpp that every profile follows).
 std::vector<Case> cases() {
   const std::vector<std::pair<std::string, Vec3>> swings = {
-      {"up", Vec3(0.0, 0.0, 0.30)},
-      {"out", Vec3(0.0, -0.30, 0.0)},
-      {"up_in", Vec3(0.10, 0.20, 0.20)},
+      {"up", Vec3(0.0, 0.0, 0.20)},
+      {"out", Vec3(0.0, -0.20, 0.0)},
+      {"up_out", Vec3(0.0, -0.14, 0.14)},
   };
   std::vector<Case> c;
   for (const Scene& s : all_scenes()) {
@@ -148,6 +151,7 @@ TEST_P(FastSwing, GripperIsBackOnTheHandWithinHalfASecond_AndKnocksNothingOffIts
     }
     ASSERT_TRUE(sim.status().arms[kR].engaged);
     EXPECT_LT(last_over_s, swing->stop_s() + 0.5) << "path deviation " << max_path_m << " m";
+    EXPECT_LE(max_path_m, 0.02);  // along the hand's path (the catch-up), not a joint line
     if (!passes_an_object(sim.objects(), swing->start_world(), swing->end_world(), 0.03)) {
       EXPECT_EQ(sim.errors().knocked_over, 0) << "path deviation " << max_path_m << " m";
     }

@@ -1,1 +1,1 @@
-teleop_add_bench(bench_control SOURCES control_bench.cpp)
+teleop_add_bench(bench_control SOURCES control_bench.cpp fast_hand_bench.cpp)
