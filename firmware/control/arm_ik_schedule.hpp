@@ -108,13 +108,18 @@ class ArmIkSchedule {
   template <class TargetFn>
   void solve_tick(const TargetFn& make_target, const Joints& q) noexcept {
     if constexpr (kSliced) {
+      int work = ik_work_;
       if (!pending_) {
-        begin(make_target(), q);
+        // The catch-up's FK of the command (and its waypoint) is charged as one work unit
+        // of this tick's budget, so a bounded tick stays bounded.
+        if (begin(make_target(), q) && 1 < work) {
+          --work;
+        }
         ik_.start(target_, q, job_);
         search_ticks_ = 0;
       }
       ++search_ticks_;
-      bool done = ik_.resume(job_, ik_work_);
+      bool done = ik_.resume(job_, work);
       if (!done && ik_.has_answer(job_)) {
         ik_.conclude(job_);  // the budget is spent, but the answer in hand solves the target
         done = true;
@@ -131,54 +136,51 @@ class ArmIkSchedule {
   }
 
   /// Sets a new solve's target: the hand itself, or, when the hand is more than kDirectM
-  /// (and one catch-up step) from the command's pose, the waypoint one step along the line from that
-  /// pose toward it (position linear, orientation about one axis, in the same proportion).
-  void begin(const math::Pose<S>& hand, const Joints& q) noexcept {
+  /// (and one catch-up step) from the command's pose, the waypoint one step along the line
+  /// from that pose toward it (position linear, orientation about one axis, in the same
+  /// proportion). After a waypoint answer that was not taken (a limit or the reach
+  /// boundary in the way of the line) the hand itself is solved once. True when it
+  /// computed the command's FK.
+  bool begin(const math::Pose<S>& hand, const Joints& q) noexcept {
     waypoint_ = false;
-    if (!(S(0) < catch_up_step_)) {
+    const bool hand_only = direct_next_;
+    direct_next_ = false;
+    if (!(S(0) < catch_up_step_) || hand_only) {
       target_ = hand;
-      hand_ = hand;
-      return;
+      return false;
     }
     // The command's pose: the last target itself when the command sits on its solved
     // answer (no FK on a tracking tick), else its FK.
-    const math::Pose<S> from = on_goal_pose_ && has_goal_ && q == goal_ ? target_ : ik_.chain().fk(q);
+    const bool on_goal = on_goal_pose_ && has_goal_ && q == goal_;
+    const math::Pose<S> from = on_goal ? target_ : ik_.chain().fk(q);
     target_ = hand;
-    hand_ = hand;
     // As far as the arm could go at catch-up speed during the next search, taken to last
     // as long as the previous one (at most kMaxStretch IK ticks).
     const S step = catch_up_step_ * S(last_search_ticks_ < kMaxStretch ? last_search_ticks_
                                                                           : kMaxStretch);
+    // The trigger is the tool point's lag: a hand that only turns faster than the wrist is
+    // solved itself (its tool point stays put, and a wrist at its limits may need another
+    // configuration that no short step finds).
     const math::Vec3<S> dp = hand.translation - from.translation;
     const S lp = math::norm(dp);
-    // The angle is at most 3.4 x the largest entry of the rotations' difference: a cheap
-    // test first, so a tracking tick does not pay for the rotation's logarithm.
-    S e = S(0);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) {
-        e = math::max(e, math::abs(hand.rotation(i, j) - from.rotation(i, j)));
-      }
-    }
     // A hand within kDirectM is solved itself: over so short a way the joint-space glide
     // stays within a millimetre or so of the Cartesian line, and the solver's own choice of
     // redundancy for the hand (q1 along its band) keeps a slow hand's arm as quick as ever.
-    const S direct = math::max(step, math::from_double<S>(kDirectM));
-    if (!(direct < lp + kReachWeight() * S(4) * e)) {
-      return;
+    if (!(math::max(step, math::from_double<S>(kDirectM)) < lp)) {
+      return !on_goal;
     }
     const math::Vec3<S> rv =
         math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation));
     const S lo = math::norm(rv);
     const S cost = lp + kReachWeight() * lo;
-    if (!(direct < cost)) {
-      return;
-    }
     const S t = step / cost;
+    step_ = step;
     target_.translation = from.translation + dp * t;
     if (math::from_double<S>(1e-3) < lo) {
       target_.rotation = from.rotation * math::axis_angle_to_matrix<S>(rv / lo, lo * t);
     }
     waypoint_ = true;
+    return !on_goal;
   }
 
   static S kReachWeight() noexcept { return math::from_double<S>(0.1); }  // 0.1 m per rad
@@ -193,24 +195,23 @@ class ArmIkSchedule {
     has_goal_ = false;
     on_goal_pose_ = false;
     line_ = false;
+    direct_next_ = waypoint_;  // cleared below once the answer is taken
     if (r.status == kinematics::IkStatus::kInvalidInput) {
       return;
     }
     if (r.status != kinematics::IkStatus::kSolved) {
       // Follow the solver's nearest pose only while it brings the hand closer than the
       // current command does: a target beyond reach gives a still arm, never one that
-      // chatters between nearest-pose answers. A waypoint's answer counts by how near it
-      // brings the hand itself.
-      S now_p = S(0);
-      S now_o = S(0);
-      kinematics::pose_error(ik_.chain(), q, hand_, now_p, now_o);
-      S ans_p = r.position_error_m;
-      S ans_o = r.orientation_error_rad;
-      if (waypoint_) {
-        kinematics::pose_error(ik_.chain(), r.q, hand_, ans_p, ans_o);
+      // chatters between nearest-pose answers. The command is one step from a waypoint
+      // (no FK needed).
+      S now = step_;
+      if (!waypoint_) {
+        S now_p = S(0);
+        S now_o = S(0);
+        kinematics::pose_error(ik_.chain(), q, target_, now_p, now_o);
+        now = now_p + kReachWeight() * now_o;
       }
-      const S w = kReachWeight();
-      if (!(ans_p + w * ans_o < now_p + w * now_o)) {
+      if (!(r.position_error_m + kReachWeight() * r.orientation_error_rad < now)) {
         return;
       }
     }
@@ -219,9 +220,10 @@ class ArmIkSchedule {
         return;  // a branch switch: hold the last valid solution
       }
     }
+    direct_next_ = false;
     last_reach_ = r.status != kinematics::IkStatus::kSolved;
     goal_ = r.q;
-    line_ = waypoint_;
+    line_ = S(0) < catch_up_step_;  // with catch-up on, every glide keeps its direction
     on_goal_pose_ = r.status == kinematics::IkStatus::kSolved;
     has_goal_ = true;
     glide_left_ = ik_period_;
@@ -247,15 +249,19 @@ class ArmIkSchedule {
     if (line_) {
       // Toward a catch-up answer the step is scaled as a whole, so the tool stays on the
       // waypoint's line to first order; clamping each joint on its own would turn it off.
-      S s = S(1);
+      // The joint furthest over its cap, found without dividing (|d_j| m_k > |d_k| m_j),
+      // sets the one scale (a division is a library call on a Cortex-M3).
+      std::size_t worst = kN;
       for (std::size_t j = 0; j < kN; ++j) {
         const S a = math::abs(d[j]);
-        if (max_step_[j] < a * s) {
-          s = max_step_[j] / a;
+        if (max_step_[j] < a &&
+            (worst == kN || math::abs(d[worst]) * max_step_[j] < a * max_step_[worst])) {
+          worst = j;
         }
       }
-      if (s < S(1)) {
+      if (worst < kN) {
         limited = true;
+        const S s = max_step_[worst] / math::abs(d[worst]);
         for (S& dj : d) {
           dj = dj * s;
         }
@@ -279,9 +285,10 @@ class ArmIkSchedule {
   bool pending_ = false;    ///< job_ continues on the next IK tick
   S catch_up_step_;         ///< [m + 0.1 m/rad] per IK tick; 0: off
   math::Pose<S> target_{};  ///< the latest (or pending) solve's target: hand or waypoint
-  math::Pose<S> hand_{};    ///< the hand target that solve started from
-  bool waypoint_ = false;   ///< target_ is a catch-up waypoint short of hand_
+  bool waypoint_ = false;   ///< target_ is a catch-up waypoint short of the hand
   bool line_ = false;       ///< the goal is a catch-up answer: glide with the direction kept
+  bool direct_next_ = false;  ///< the last waypoint answer was not taken: next, the hand
+  S step_ = S(0);             ///< the command's distance to the waypoint [m + 0.1 m/rad]
   int search_ticks_ = 0;       ///< IK ticks the current search has run
   int last_search_ticks_ = 1;  ///< IK ticks the last finished search took
   static constexpr int kMaxStretch = 8;  ///< longest catch-up step, in steps

@@ -1,9 +1,10 @@
 // ArmIkSchedule's catch-up (firmware/control/arm_ik_schedule.hpp) with a scripted solver on
 // the point arm (scripted_ik.hpp: the tool at the origin whatever the joints, so the hand
 // target 0.25 m away stays 0.25 m from every command): a hand more than one catch-up step
-// away is solved at a waypoint one step toward it; the answer's way is shortened as a
-// whole into the period's speed limits; the branch-jump test and the reach rule still hold,
-// the reach rule judged by the hand itself. Values are binary fractions: exact.
+// away is solved at a waypoint one step toward it; the glide toward the answer keeps its
+// direction within the speed limits; the branch-jump test and the reach rule still hold
+// (after a waypoint answer not taken, the hand itself is solved once). Values are binary
+// fractions: exact.
 
 #include <gtest/gtest.h>
 
@@ -95,16 +96,29 @@ TEST(ArmIkScheduleCatchUp, AWaypointAnswerOnAnotherBranchIsStillHeld) {
   EXPECT_TRUE(out.reach);
 }
 
-TEST(ArmIkScheduleCatchUp, AWaypointsNearestPoseIsJudgedByTheHand_NotTheWaypoint) {
-  // GIVEN a nearest pose 1 cm from the waypoint, which leaves the point arm's tool where it
-  // is: no closer to the hand THEN it is held (judged by the waypoint it would be taken).
-  auto s = schedule(1, 0, 0.125, kPointArm, kStep);
-  ik_script<double>().answer = answer(one(0, 0.0625), IkStatus::kOutOfReach, 0.01);
+TEST(ArmIkScheduleCatchUp, AWaypointsNearestPoseIsFollowedOnlyWhenCloserThanTheCommand) {
+  // The command is one step from its waypoint: a nearest pose 1/16 step nearer is taken,
+  // one exactly a step away is not (and the hand itself is solved next).
+  auto near = schedule(1, 0, 0.125, kPointArm, kStep);
+  ik_script<double>().answer =
+      answer(one(0, 0.0625), IkStatus::kOutOfReach, kStep - kStep / 16.0);
   Joints<double> q{};
-  const ScheduleOut out = s.tick(true, target(), q);
-  EXPECT_EQ(q, Joints<double>{});
-  EXPECT_TRUE(out.reach);
-  EXPECT_EQ(out.ik_status, IkStatus::kOutOfReach);
+  const ScheduleOut taken = near.tick(true, target(), q);
+  EXPECT_EQ(q, one(0, 0.0625));
+  EXPECT_TRUE(taken.reach);
+
+  auto far = schedule(1, 0, 0.125, kPointArm, kStep);
+  ik_script<double>().answer = answer(one(0, 0.0625), IkStatus::kOutOfReach, kStep);
+  Joints<double> p{};
+  const ScheduleOut held = far.tick(true, target(), p);
+  EXPECT_EQ(p, Joints<double>{});
+  EXPECT_TRUE(held.reach);
+  EXPECT_EQ(held.ik_status, IkStatus::kOutOfReach);
+  far.tick(true, target(), p);
+  EXPECT_FALSE(far.catching_up());  // the hand itself, once
+  EXPECT_EQ(ik_script<double>().last_target.translation, math::Vec3<double>(0.25, 0.0, 0.0));
+  far.tick(true, target(), p);
+  EXPECT_TRUE(far.catching_up());  // then waypoints again
 }
 
 TEST(ArmIkScheduleCatchUp, APendingSearchContinuesOnItsWaypoint_AndStopForgetsIt) {
