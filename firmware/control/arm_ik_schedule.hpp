@@ -223,7 +223,7 @@ class ArmIkSchedule {
     direct_next_ = false;
     last_reach_ = r.status != kinematics::IkStatus::kSolved;
     goal_ = r.q;
-    line_ = S(0) < catch_up_step_;  // with catch-up on, every glide keeps its direction
+    line_ = waypoint_;
     on_goal_pose_ = r.status == kinematics::IkStatus::kSolved;
     has_goal_ = true;
     glide_left_ = ik_period_;
