@@ -110,11 +110,10 @@ class ArmIkSchedule {
     if constexpr (kSliced) {
       int work = ik_work_;
       if (!pending_) {
-        // The catch-up's FK of the command (and its waypoint) is charged as one work unit
-        // of this tick's budget, so a bounded tick stays bounded.
-        if (begin(make_target(), q) && 1 < work) {
-          --work;
-        }
+        // The catch-up's work (the command's FK: one unit; a waypoint too: two) is charged
+        // to this tick's budget, so a bounded tick stays bounded (one unit left at least).
+        const int spent = begin(make_target(), q);
+        work = work - spent < 1 ? (work < 1 ? work : 1) : work - spent;
         ik_.start(target_, q, job_);
         search_ticks_ = 0;
       }
@@ -139,15 +138,15 @@ class ArmIkSchedule {
   /// (and one catch-up step) from the command's pose, the waypoint one step along the line
   /// from that pose toward it (position linear, orientation about one axis, in the same
   /// proportion). After a waypoint answer that was not taken (a limit or the reach
-  /// boundary in the way of the line) the hand itself is solved once. True when it
-  /// computed the command's FK.
-  bool begin(const math::Pose<S>& hand, const Joints& q) noexcept {
+  /// boundary in the way of the line) the hand itself is solved once. Returns the work it
+  /// did in units of the search's budget: 1 for the command's FK, 2 with a waypoint.
+  int begin(const math::Pose<S>& hand, const Joints& q) noexcept {
     waypoint_ = false;
     const bool hand_only = direct_next_;
     direct_next_ = false;
     if (!(S(0) < catch_up_step_) || hand_only) {
       target_ = hand;
-      return false;
+      return 0;
     }
     // The command's pose: the last target itself when the command sits on its solved
     // answer (no FK on a tracking tick), else its FK.
@@ -156,8 +155,8 @@ class ArmIkSchedule {
     target_ = hand;
     // As far as the arm could go at catch-up speed during the next search, taken to last
     // as long as the previous one (at most kMaxStretch IK ticks).
-    const S step = catch_up_step_ * S(last_search_ticks_ < kMaxStretch ? last_search_ticks_
-                                                                          : kMaxStretch);
+    const S step =
+        catch_up_step_ * S(last_search_ticks_ < kMaxStretch ? last_search_ticks_ : kMaxStretch);
     // The trigger is the tool point's lag: a hand that only turns faster than the wrist is
     // solved itself (its tool point stays put, and a wrist at its limits may need another
     // configuration that no short step finds).
@@ -167,7 +166,7 @@ class ArmIkSchedule {
     // stays within a millimetre or so of the Cartesian line, and the solver's own choice of
     // redundancy for the hand (q1 along its band) keeps a slow hand's arm as quick as ever.
     if (!(math::max(step, math::from_double<S>(kDirectM)) < lp)) {
-      return !on_goal;
+      return on_goal ? 0 : 1;
     }
     const math::Vec3<S> rv =
         math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation));
@@ -180,7 +179,7 @@ class ArmIkSchedule {
       target_.rotation = from.rotation * math::axis_angle_to_matrix<S>(rv / lo, lo * t);
     }
     waypoint_ = true;
-    return !on_goal;
+    return on_goal ? 1 : 2;
   }
 
   static S kReachWeight() noexcept { return math::from_double<S>(0.1); }  // 0.1 m per rad
@@ -279,25 +278,25 @@ class ArmIkSchedule {
   Ik ik_;
   Joints max_step_;  ///< [rad] per tick
   S ik_jump_;
-  int ik_period_;           ///< ticks per IK tick of this arm
-  int ik_work_;             ///< work units per IK tick (0: unbounded)
-  Job job_{};               ///< the solve's search state (sliced solvers; off the stack)
-  bool pending_ = false;    ///< job_ continues on the next IK tick
-  S catch_up_step_;         ///< [m + 0.1 m/rad] per IK tick; 0: off
-  math::Pose<S> target_{};  ///< the latest (or pending) solve's target: hand or waypoint
-  bool waypoint_ = false;   ///< target_ is a catch-up waypoint short of the hand
-  bool line_ = false;       ///< the goal is a catch-up answer: glide with the direction kept
-  bool direct_next_ = false;  ///< the last waypoint answer was not taken: next, the hand
-  S step_ = S(0);             ///< the command's distance to the waypoint [m + 0.1 m/rad]
+  int ik_period_;              ///< ticks per IK tick of this arm
+  int ik_work_;                ///< work units per IK tick (0: unbounded)
+  Job job_{};                  ///< the solve's search state (sliced solvers; off the stack)
+  bool pending_ = false;       ///< job_ continues on the next IK tick
+  S catch_up_step_;            ///< [m + 0.1 m/rad] per IK tick; 0: off
+  math::Pose<S> target_{};     ///< the latest (or pending) solve's target: hand or waypoint
+  bool waypoint_ = false;      ///< target_ is a catch-up waypoint short of the hand
+  bool line_ = false;          ///< the goal is a catch-up answer: glide with the direction kept
+  bool direct_next_ = false;   ///< the last waypoint answer was not taken: next, the hand
+  S step_ = S(0);              ///< the command's distance to the waypoint [m + 0.1 m/rad]
   int search_ticks_ = 0;       ///< IK ticks the current search has run
   int last_search_ticks_ = 1;  ///< IK ticks the last finished search took
   static constexpr int kMaxStretch = 8;  ///< longest catch-up step, in steps
   /// [m + 0.1 m/rad] a lag up to this is solved at the hand itself (no waypoint)
   static constexpr double kDirectM = 0.02;
   bool on_goal_pose_ = false;  ///< goal_ is target_'s exact answer (FK(goal_) ~ target_)
-  Joints goal_{};           ///< the accepted answer the command glides toward
-  bool has_goal_ = false;   ///< goal_ is the latest solve's accepted answer
-  int glide_left_ = 0;      ///< ticks of the glide still to go
+  Joints goal_{};              ///< the accepted answer the command glides toward
+  bool has_goal_ = false;      ///< goal_ is the latest solve's accepted answer
+  int glide_left_ = 0;         ///< ticks of the glide still to go
   kinematics::IkStatus last_status_ = kinematics::IkStatus::kSolved;
   bool last_reach_ = false;
 };

@@ -60,7 +60,7 @@ struct ControlParams {
   /// the line from the command's pose toward it, so a lagging arm follows the hand's
   /// Cartesian path instead of a straight joint-space line (ArmIkSchedule). 0: off.
   double arm_catch_up_mps = 2.0;
-  double home_velocity_scale = 0.5;                 ///< homing joint speed = scale * max velocity
+  double home_velocity_scale = 0.5;  ///< homing joint speed = scale * max velocity
   ExtensionMeasure extension_measure = ExtensionMeasure::kEuclidean;
   double delta_arm_m = 0.7;                   ///< extension warning and damping threshold (Table I)
   double joint_limit_flag_margin_rad = 1e-3;  ///< within this of a soft limit: limit flag

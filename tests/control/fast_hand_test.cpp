@@ -123,8 +123,8 @@ void expect_followed(const Path* paths, std::size_t n, double path_bound_m,
       const SwingResult r = swing<S, Profile>({paths[i].dir, paths[i].length_m, v});
       worst_settle = std::max(worst_settle, r.settle_s);
       worst_path = std::max(worst_path, r.max_path_m);
-      SCOPED_TRACE(std::string(Profile::kName) + " " + paths[i].name + " at " +
-                   std::to_string(v) + " m/s");
+      SCOPED_TRACE(std::string(Profile::kName) + " " + paths[i].name + " at " + std::to_string(v) +
+                   " m/s");
       EXPECT_LE(r.settle_s, 0.5) << "lag when the hand stopped " << r.lag_m << " m";
       EXPECT_LE(r.speed_excess, speed_slack_rad) << "speed ratio " << r.speed_ratio;
       EXPECT_LE(r.max_path_m, path_bound_m);
@@ -141,24 +141,18 @@ void expect_followed(const Path* paths, std::size_t n, double path_bound_m,
 // waypoint and the catch-up takes longer than 0.5 s (docs/control-loop.md, Known limits);
 // the desktop profile follows them (FastHand.TiagoAlsoFollowsTheSwingsTheMcuIsSlowOn).
 const Path kTiagoPaths[] = {
-    {"up", V3(0.0, 0.0, 1.0), 0.20},
-    {"out", V3(0.0, -1.0, 0.0), 0.20},
-    {"forward_out", V3(1.0, -1.0, 0.0), 0.20},
-    {"up_out", V3(0.0, -1.0, 1.0), 0.20},
+    {"up", V3(0.0, 0.0, 1.0), 0.20},           {"out", V3(0.0, -1.0, 0.0), 0.20},
+    {"forward_out", V3(1.0, -1.0, 0.0), 0.20}, {"up_out", V3(0.0, -1.0, 1.0), 0.20},
     {"back_up", V3(-1.0, 0.0, 1.0), 0.20},
 };
 const Path kTiagoDesktopPaths[] = {
-    {"forward", V3(1.0, 0.0, 0.0), 0.20},
-    {"in", V3(0.0, 1.0, 0.0), 0.20},
-    {"forward_up", V3(1.0, 0.0, 1.0), 0.20},
-    {"forward_in", V3(1.0, 1.0, 0.0), 0.20},
+    {"forward", V3(1.0, 0.0, 0.0), 0.20},    {"in", V3(0.0, 1.0, 0.0), 0.20},
+    {"forward_up", V3(1.0, 0.0, 1.0), 0.20}, {"forward_in", V3(1.0, 1.0, 0.0), 0.20},
     {"up_in", V3(0.0, 1.0, 1.0), 0.20},
 };
 const Path kG1Paths[] = {
-    {"up", V3(0.0, 0.0, 1.0), 0.20},
-    {"in", V3(0.0, 1.0, 0.0), 0.20},
-    {"back", V3(-1.0, 0.0, 0.0), 0.20},
-    {"up_out", V3(0.0, -1.0, 1.0), 0.20},
+    {"up", V3(0.0, 0.0, 1.0), 0.20},         {"in", V3(0.0, 1.0, 0.0), 0.20},
+    {"back", V3(-1.0, 0.0, 0.0), 0.20},      {"up_out", V3(0.0, -1.0, 1.0), 0.20},
     {"forward_up", V3(1.0, 0.0, 1.0), 0.20},
 };
 
@@ -168,18 +162,17 @@ const Path kG1Paths[] = {
 constexpr double kPathBoundM = 0.02;
 
 TEST(FastHand, TiagoFollowsAlongTheHandsPath_AndIsBackWithinHalfASecond) {
-  expect_followed<double, profiles::TiagoProfile>(kTiagoPaths, std::size(kTiagoPaths),
-                                                  kPathBoundM, 1e-12);
+  expect_followed<double, profiles::TiagoProfile>(kTiagoPaths, std::size(kTiagoPaths), kPathBoundM,
+                                                  1e-12);
 }
 
 TEST(FastHand, TiagoAlsoFollowsTheSwingsTheMcuIsSlowOn) {
-  expect_followed<double, profiles::TiagoProfile>(
-      kTiagoDesktopPaths, std::size(kTiagoDesktopPaths), kPathBoundM, 1e-12);
+  expect_followed<double, profiles::TiagoProfile>(kTiagoDesktopPaths, std::size(kTiagoDesktopPaths),
+                                                  kPathBoundM, 1e-12);
 }
 
 TEST(FastHand, G1FollowsAlongTheHandsPath_AndIsBackWithinHalfASecond) {
-  expect_followed<double, profiles::G1Profile>(kG1Paths, std::size(kG1Paths), kPathBoundM,
-                                               1e-12);
+  expect_followed<double, profiles::G1Profile>(kG1Paths, std::size(kG1Paths), kPathBoundM, 1e-12);
 }
 
 TEST(FastHand, MicrocontrollerProfileInQ16_FollowsAlongTheHandsPath) {

@@ -100,8 +100,7 @@ TEST(ArmIkScheduleCatchUp, AWaypointsNearestPoseIsFollowedOnlyWhenCloserThanTheC
   // The command is one step from its waypoint: a nearest pose 1/16 step nearer is taken,
   // one exactly a step away is not (and the hand itself is solved next).
   auto near = schedule(1, 0, 0.125, kPointArm, kStep);
-  ik_script<double>().answer =
-      answer(one(0, 0.0625), IkStatus::kOutOfReach, kStep - kStep / 16.0);
+  ik_script<double>().answer = answer(one(0, 0.0625), IkStatus::kOutOfReach, kStep - kStep / 16.0);
   Joints<double> q{};
   const ScheduleOut taken = near.tick(true, target(), q);
   EXPECT_EQ(q, one(0, 0.0625));
