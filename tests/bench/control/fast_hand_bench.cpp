@@ -59,17 +59,20 @@ void BM_TickFastHand(benchmark::State& bs, double catch_up_mps) {
   }
 }
 
-BENCHMARK_CAPTURE(BM_TickFastHand<double, profiles::TiagoProfile>, catch_up, 2.0)
+/// One benchmark per profile, scalar and catch-up setting.
+template <class S, class Profile, bool kCatchUp>
+void BM_Case(benchmark::State& bs) {
+  BM_TickFastHand<S, Profile>(bs, kCatchUp ? 2.0 : 0.0);
+}
+
+BENCHMARK(BM_Case<double, profiles::TiagoProfile, true>)
     ->Name("BM_TickFastHand/tiago/double/catch_up");
-BENCHMARK_CAPTURE(BM_TickFastHand<double, profiles::TiagoProfile>, off, 0.0)
-    ->Name("BM_TickFastHand/tiago/double/off");
-BENCHMARK_CAPTURE(BM_TickFastHand<math::Q16_16, profiles::TiagoMcuProfile>, catch_up, 2.0)
+BENCHMARK(BM_Case<double, profiles::TiagoProfile, false>)->Name("BM_TickFastHand/tiago/double/off");
+BENCHMARK(BM_Case<math::Q16_16, profiles::TiagoMcuProfile, true>)
     ->Name("BM_TickFastHand/tiago_mcu/q16/catch_up");
-BENCHMARK_CAPTURE(BM_TickFastHand<math::Q16_16, profiles::TiagoMcuProfile>, off, 0.0)
+BENCHMARK(BM_Case<math::Q16_16, profiles::TiagoMcuProfile, false>)
     ->Name("BM_TickFastHand/tiago_mcu/q16/off");
-BENCHMARK_CAPTURE(BM_TickFastHand<double, profiles::G1Profile>, catch_up, 2.0)
-    ->Name("BM_TickFastHand/g1/double/catch_up");
-BENCHMARK_CAPTURE(BM_TickFastHand<double, profiles::G1Profile>, off, 0.0)
-    ->Name("BM_TickFastHand/g1/double/off");
+BENCHMARK(BM_Case<double, profiles::G1Profile, true>)->Name("BM_TickFastHand/g1/double/catch_up");
+BENCHMARK(BM_Case<double, profiles::G1Profile, false>)->Name("BM_TickFastHand/g1/double/off");
 
 }  // namespace
