@@ -168,14 +168,24 @@ class ArmIkSchedule {
     if (!(math::max(step, math::from_double<S>(kDirectM)) < lp)) {
       return on_goal ? 0 : 1;
     }
+    // The rotation's logarithm only when the orientation lags too (entries differ by more
+    // than 0.01): a hand that only moves keeps its orientation at every waypoint.
+    S e = S(0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        e = math::max(e, math::abs(hand.rotation(i, j) - from.rotation(i, j)));
+      }
+    }
+    const bool turns = math::from_double<S>(0.01) < e;
     const math::Vec3<S> rv =
-        math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation));
-    const S lo = math::norm(rv);
+        turns ? math::rotation_log(math::Mat3<S>(from.rotation.transpose() * hand.rotation))
+              : math::Vec3<S>::Zero();
+    const S lo = turns ? math::norm(rv) : S(0);
     const S cost = lp + kReachWeight() * lo;
     const S t = step / cost;
     step_ = step;
     target_.translation = from.translation + dp * t;
-    if (math::from_double<S>(1e-3) < lo) {
+    if (turns && math::from_double<S>(1e-3) < lo) {
       target_.rotation = from.rotation * math::axis_angle_to_matrix<S>(rv / lo, lo * t);
     }
     waypoint_ = true;
@@ -290,7 +300,7 @@ class ArmIkSchedule {
   S step_ = S(0);              ///< the command's distance to the waypoint [m + 0.1 m/rad]
   int search_ticks_ = 0;       ///< IK ticks the current search has run
   int last_search_ticks_ = 1;  ///< IK ticks the last finished search took
-  static constexpr int kMaxStretch = 8;  ///< longest catch-up step, in steps
+  static constexpr int kMaxStretch = 4;  ///< longest catch-up step, in steps
   /// [m + 0.1 m/rad] a lag up to this is solved at the hand itself (no waypoint)
   static constexpr double kDirectM = 0.02;
   bool on_goal_pose_ = false;  ///< goal_ is target_'s exact answer (FK(goal_) ~ target_)
