@@ -27,6 +27,11 @@ struct TiagoIkConfig {
   /// what it has (the nearest feasible answer so far, else stage 5 from the best candidate).
   /// The default never binds (the worst case is about 2,500); see default_tiago_ik_config.
   int max_evaluations = 4096;
+  /// A joint this far outside its soft limit, or an elbow this far past its reach, counts
+  /// as on it (and is clamped there), as a fraction of the kSolved tolerance: the closed
+  /// form recovers a configuration on a limit or at full stretch with rounding of either
+  /// sign, and without the slack such targets (a pose built at a limit) have no feasible q1.
+  double slack_fraction = 0.25;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -45,6 +50,7 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.golden_candidates = 4;
     c.golden_steps = 10;
     c.dls_iterations = 8;
+    c.slack_fraction = 0.0;
   }
   return c;
 }

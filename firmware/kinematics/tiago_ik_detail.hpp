@@ -44,7 +44,24 @@ struct Geometry {
   V3<S> n23, n56;
   std::array<S, 7> lo{}, hi{};  ///< soft limits [rad]
   S degenerate;                 ///< |k x p| / |p| below this: the angle is free
+  /// A joint up to this far outside its limit [rad], or an elbow reach measure down to
+  /// -slack, counts as on the limit / at full stretch (TiagoIkConfig::slack_fraction).
+  S slack{};
+  S shoulder_slack{};  ///< the same for the shoulder's reach (gamma^2 / r^2: slack squared)
 };
+
+/// x, or 0 when it is negative by no more than `slack` (rounding of a value that is 0).
+template <class S>
+S relaxed(S x, S slack) noexcept {
+  return x < S(0) && !(x < -slack) ? S(0) : x;
+}
+
+/// The reach of a candidate: the smaller of its elbow's and its shoulder's, each relaxed by
+/// its slack.
+template <class S>
+S combined_reach(const Geometry<S>& g, S elbow, S shoulder) noexcept {
+  return math::min(relaxed(elbow, g.slack), relaxed(shoulder, g.shoulder_slack));
+}
 
 /// Midpoint of the common normal of two lines p_a + s h_a and p_b + t h_b (unit h).
 template <class S>
@@ -205,12 +222,17 @@ WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<
   return w;
 }
 
-/// Wraps every joint into its limits and fills margin and reach.
+/// Wraps every joint into its limits (one within the slack outside is put on its limit)
+/// and fills margin and reach.
 template <class S>
 void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
   S margin = S(0);
   for (std::size_t i = 0; i < 7; ++i) {
     c.q[i] = fit_to_limits(c.q[i], g.lo[i], g.hi[i], margin);
+    if (margin < S(0) && !(margin < -g.slack)) {
+      c.q[i] = math::clamp(c.q[i], g.lo[i], g.hi[i]);
+      margin = S(0);
+    }
     c.margin = i == 0 ? margin : math::min(c.margin, margin);
   }
   c.reach = reach;
@@ -286,7 +308,7 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   Candidate<S> c;
   c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
   c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
-  finish(g, c, math::min(e.reach, sh.reach));
+  finish(g, c, combined_reach(g, e.reach, sh.reach));
   return c;
 }
 
@@ -296,7 +318,7 @@ template <class S>
 bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noexcept {
   S m4 = S(0);
   fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
-  return e.reach < S(0) || m4 < S(0);
+  return relaxed(e.reach, g.slack) < S(0) || relaxed(m4, g.slack) < S(0);
 }
 
 /// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
@@ -320,19 +342,20 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
   };
   S m4 = S(0);
   const S q4 = fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
-  if (e.reach < S(0) || m4 < S(0)) {
+  m4 = relaxed(m4, g.slack);
+  if (relaxed(e.reach, g.slack) < S(0) || m4 < S(0)) {
     partial(ie, 2, m4, e.reach);
     return 0;
   }
   int complete = 0;
   const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
-  const S reach = math::min(e.reach, sh.reach);
+  const S reach = combined_reach(g, e.reach, sh.reach);
   for (std::size_t is = 0; is < 2; ++is) {
     S m2 = S(0);
     S m3 = S(0);
     const S q2 = fit_to_limits(sh.q2[is], g.lo[1], g.hi[1], m2);
     const S q3 = fit_to_limits(sh.q3[is], g.lo[2], g.hi[2], m3);
-    const S m = math::min(m4, math::min(m2, m3));
+    const S m = math::min(m4, math::min(relaxed(m2, g.slack), relaxed(m3, g.slack)));
     if (reach < S(0) || m < S(0)) {
       partial(ie | (is << 1U), 4, m, reach);
       continue;

@@ -60,6 +60,8 @@ class Search {
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
     golden_ratio_ = math::from_double<S>(0.61803398874989485);
+    geo_.slack = tol_.orientation_rad * math::from_double<S>(config_.slack_fraction);
+    geo_.shoulder_slack = geo_.slack * geo_.slack;
     dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
                         math::from_double<S>(0.1), math::from_double<S>(0.2)};
   }
