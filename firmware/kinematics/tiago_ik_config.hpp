@@ -31,7 +31,7 @@ struct TiagoIkConfig {
   /// as on it (and is clamped there), as a fraction of the kSolved tolerance: the closed
   /// form recovers a configuration on a limit or at full stretch with rounding of either
   /// sign, and without the slack such targets (a pose built at a limit) have no feasible q1.
-  double slack_fraction = 0.25;
+  double slack_fraction = 0.1;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -51,6 +51,9 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.golden_steps = 10;
     c.dls_iterations = 8;
     c.slack_fraction = 0.0;
+  } else if constexpr (sizeof(S) < sizeof(double)) {
+    // float: 2e-6 rad, above its rounding, well below the 1e-5 a caller may ask of it.
+    c.slack_fraction = 0.02;
   }
   return c;
 }
