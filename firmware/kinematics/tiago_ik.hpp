@@ -114,6 +114,8 @@ class TiagoArmIk {
       case Stage::kBestAt:
       case Stage::kRank:
       case Stage::kGolden:
+      case Stage::kSingular:
+      case Stage::kPolish:
         break;
     }
     return false;
@@ -149,7 +151,11 @@ class TiagoArmIk {
         search_.settle(job, job.warm_);
         break;
       case Stage::kRank:
+      case Stage::kSingular:
         search_.settle(job, job.best_any_);
+        break;
+      case Stage::kPolish:
+        search_.finish(job, job.dls_q_);
         break;
       case Stage::kGolden:
         search_.settle(job,

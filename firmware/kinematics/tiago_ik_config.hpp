@@ -32,6 +32,15 @@ struct TiagoIkConfig {
   /// form recovers a configuration on a limit or at full stretch with rounding of either
   /// sign, and without the slack such targets (a pose built at a limit) have no feasible q1.
   double slack_fraction = 0.1;
+  /// The singular stage (tiago_ik_singular.hpp), when the scan found nothing feasible: for
+  /// this many arm branches (of 4) whose grid samples came nearest the wrist singularity
+  /// (sine below singular_sin) with joints 1-4 and 6 feasible, q1 is moved onto the
+  /// singularity (golden section on its squared sine, singular_steps steps), q5 / q7 split
+  /// inside the limits, and the answer polished by polish_iterations DLS iterations.
+  int singular_candidates = 4;
+  int singular_steps = 40;
+  double singular_sin = 0.5;
+  int polish_iterations = 6;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -51,6 +60,7 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.golden_steps = 10;
     c.dls_iterations = 8;
     c.slack_fraction = 0.0;
+    c.singular_candidates = 0;
   } else if constexpr (sizeof(S) < sizeof(double)) {
     // float: 2e-6 rad, above its rounding, well below the 1e-5 a caller may ask of it.
     c.slack_fraction = 0.02;

@@ -48,6 +48,9 @@ struct Geometry {
   /// -slack, counts as on the limit / at full stretch (TiagoIkConfig::slack_fraction).
   S slack{};
   S shoulder_slack{};  ///< the same for the shoulder's reach (gamma^2 / r^2: slack squared)
+  /// h5 . h7 at q = 0 as +-1 when the axes of joints 5 and 7 are parallel there (q6 = 0 is
+  /// the wrist singularity: R5 R6 R7 = rot(h5, q5 + wrist_sign q7)); 0 when they are not.
+  S wrist_sign{};
 };
 
 /// x, or 0 when it is negative by no more than `slack` (rounding of a value that is 0).
@@ -106,6 +109,9 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   g.c56 = g.h[4].dot(g.h[5]);
   g.n56 = g.h[4].cross(g.h[5]);
   g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
+  const S c57 = g.h[4].dot(g.h[6]);
+  const S aligned = math::from_double<S>(0.999999);
+  g.wrist_sign = c57 > aligned ? S(1) : (c57 < -aligned ? S(-1) : S(0));
   return g;
 }
 
@@ -119,6 +125,9 @@ struct Candidate {
   S reach = S(0);   ///< min of the elbow and shoulder reach measures; < 0 out of reach
   std::uint8_t branch = 0;
   bool complete = true;  ///< false: q holds only q1; margin and reach bound the true ones
+  /// |h5 x R567 h7|^2: the squared sine of the wrist's distance from its singularity (q6 = 0), 1 when
+  /// not evaluated.
+  S wrist_sin2 = S(1);
   /// The figure every search step maximises: feasible exactly when >= 0.
   S score() const noexcept { return math::min(margin, reach); }
   bool feasible() const noexcept { return complete && !(margin < S(0)) && !(reach < S(0)); }
@@ -200,16 +209,60 @@ ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S 
 template <class S>
 struct WristStage {
   std::array<S, 2> q5, q6, q7;
+  S sin2;  ///< |h5 x R567 h7|^2, Candidate::wrist_sin2
 };
 
+/// At the wrist singularity only sigma = q5 + wrist_sign q7 is fixed (mod 2 pi): replaces
+/// (q5, q7) by the split of their sigma inside both joints' soft limits nearest `ref` in
+/// (q5, q7), or, when no split fits the limits, by the split nearest `ref`.
+template <class S>
+void split_wrist(const Geometry<S>& g, const Joints<S>& ref, S& q5, S& q7) noexcept {
+  const S sg = g.wrist_sign;
+  const S r = ref[4] + sg * ref[6];
+  const S sigma = r + math::wrap_angle(S(q5 + sg * q7 - r));
+  const S two_pi = S(2) * math::pi<S>();
+  bool found = false;
+  S best_d = S(0);
+  S best5 = ref[4] + (sigma - r) / S(2);
+  for (int m = -1; m <= 1; ++m) {
+    const S sm = sigma + two_pi * S(m);
+    // q7 = sg (sm - q5) inside [lo7, hi7] bounds q5 to sm - sg [lo7, hi7].
+    const S a = sm - sg * g.lo[6];
+    const S b = sm - sg * g.hi[6];
+    const S lo = math::max(g.lo[4], math::min(a, b));
+    const S hi = math::min(g.hi[4], math::max(a, b));
+    if (hi < lo) {
+      continue;
+    }
+    // The distance to ref along the line q5 + sg q7 = sm is least half way.
+    const S x = math::clamp(S(ref[4] + (sm - r) / S(2)), lo, hi);
+    const S d = math::square(x - ref[4]) + math::square(sg * (sm - x) - ref[6]);
+    if (!found || d < best_d) {
+      found = true;
+      best_d = d;
+      best5 = x;
+      q7 = sg * (sm - x);
+    }
+  }
+  if (!found) {
+    q7 = sg * (sigma - best5);
+  }
+  q5 = best5;
+}
+
 /// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
-/// (`only` < 2: just that one).
+/// (`only` < 2: just that one). At the singularity (R567 h7 on h5, within `split_below`
+/// as a sine; by default the subproblems' degeneracy) q5 and q7 are split by split_wrist.
 template <class S>
 WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
-                          std::size_t only = 2) noexcept {
+                          std::size_t only = 2, S split_below = S(-1)) noexcept {
   const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
   const ReachPoints<S> c = sp2_circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
   WristStage<S> w{};
+  const S sin2 = p1.cross(g.h[4]).squaredNorm();
+  w.sin2 = sin2;
+  const S below = split_below < S(0) ? g.degenerate : split_below;
+  const bool split = g.wrist_sign != S(0) && !(sin2 > below * below * p1.squaredNorm());
   const V3<S> target7 = r567 * g.v7;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     w.q5[i] = -sp1_circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
@@ -218,6 +271,9 @@ WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<
         math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
     w.q7[i] =
         sp1_circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
+    if (split) {
+      split_wrist(g, ref, w.q5[i], w.q7[i]);
+    }
   }
   return w;
 }
@@ -286,10 +342,11 @@ M3<S> upper_arm_rotation(const Geometry<S>& g, const M3<S>& r1, S q2, S q3, S q4
 template <class S>
 Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                       std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
-                      const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw) noexcept {
+                      const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw,
+                      S split_below = S(-1)) noexcept {
   const M3<S> r4 = upper_arm_rotation(g, e.r1, sh.q2[is], sh.q3[is], e.q4[ie]);
-  const WristStage<S> w =
-      wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref, iw_nearest != nullptr ? 2 : iw);
+  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref,
+                                      iw_nearest != nullptr ? 2 : iw, split_below);
   if (iw_nearest != nullptr) {
     // Greedy: the wrist solution nearest the reference (each wraps into its limits first).
     S best = S(0);
@@ -308,6 +365,7 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   Candidate<S> c;
   c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
   c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+  c.wrist_sin2 = w.sin2;
   finish(g, c, combined_reach(g, e.reach, sh.reach));
   return c;
 }
@@ -367,6 +425,7 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
       c.q = {q1, q2, q3, q4, w.q5[iw], w.q6[iw], w.q7[iw]};
       c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
       c.complete = true;
+      c.wrist_sin2 = w.sin2;
       finish(g, c, reach);
       ++complete;
     }
@@ -375,15 +434,17 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
 }
 
 /// One branch at q1: what the 1-D searches evaluate.
+/// `split_below` >= 0: the wrist is split (split_wrist) when within that sine of its
+/// singularity, not only at it (the singular stage's near-singular answer).
 template <class S>
 Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, std::uint8_t branch,
-                          const Joints<S>& ref) noexcept {
+                          const Joints<S>& ref, S split_below = S(-1)) noexcept {
   const std::size_t ie = branch & 1U;
   const std::size_t is = (branch >> 1U) & 1U;
   const std::size_t iw = (branch >> 2U) & 1U;
   const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
   const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref, is);
-  return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw);
+  return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw, split_below);
 }
 
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one

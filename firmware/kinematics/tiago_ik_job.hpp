@@ -21,6 +21,8 @@ template <class S>
 class Search;
 template <class S>
 struct Refine;
+template <class S>
+struct Singular;
 }  // namespace tiago_ik_detail
 
 /// One solve in progress (TiagoArmIk::start, then resume until it returns true, or conclude).
@@ -41,6 +43,7 @@ class TiagoIkJob {
   friend class TiagoArmIk<S>;
   friend class tiago_ik_detail::Search<S>;
   friend struct tiago_ik_detail::Refine<S>;
+  friend struct tiago_ik_detail::Singular<S>;
   using Candidate = tiago_ik_detail::Candidate<S>;
   using Joints = std::array<S, 7>;
   using Row = std::array<S, tiago_ik_detail::kBranches>;
@@ -53,6 +56,8 @@ class TiagoIkJob {
     kScan,     ///< stage 3
     kRank,     ///< stage 4: the grid walked for local maxima of the score
     kGolden,   ///< stage 4: golden-section refinement of the best maxima
+    kSingular,  ///< stage 3b: q1 moved onto the wrist singularity (tiago_ik_singular.hpp)
+    kPolish,    ///< stage 3b: DLS polish of its split answer
     kNearest,  ///< stage 5: DLS iterations
     kDone,     ///< result_ holds the answer
   };
@@ -125,6 +130,11 @@ class TiagoIkJob {
   std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
   std::size_t refine_count_ = 0;
   Golden golden_{};
+  /// The grid sample nearest the wrist singularity of each arm branch (branch & 3) with
+  /// joints 1-4 and 6 feasible, for the singular stage: its squared sine (1: none) and q1.
+  std::array<S, 4> sing_sin2_{};
+  std::array<S, 4> sing_q1_{};
+  int sing_tried_ = 0;  ///< singular: candidates refined so far
   Joints dls_q_{};
   int dls_iteration_ = 0;
   IkResult<S, 7> result_{};

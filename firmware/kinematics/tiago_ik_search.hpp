@@ -30,6 +30,7 @@
 #include "firmware/kinematics/tiago_ik_detail.hpp"
 #include "firmware/kinematics/tiago_ik_job.hpp"
 #include "firmware/kinematics/tiago_ik_refine.hpp"
+#include "firmware/kinematics/tiago_ik_singular.hpp"
 
 namespace teleop::kinematics::tiago_ik_detail {
 
@@ -64,6 +65,9 @@ class Search {
     geo_.shoulder_slack = geo_.slack * geo_.slack;
     dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
                         math::from_double<S>(0.1), math::from_double<S>(0.2)};
+    polish_ = DlsConfig<S>{config_.polish_iterations, math::from_double<S>(1e-3),
+                           math::from_double<S>(0.1), math::from_double<S>(0.05)};
+    singular_sin2_ = math::square(math::from_double<S>(config_.singular_sin));
   }
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
@@ -81,8 +85,10 @@ class Search {
       case Stage::kRank:
         return j.sample_.next == 0 ? kElbowUnits : kHalfUnits;
       case Stage::kGolden:
+      case Stage::kSingular:
         return j.golden_.step < 0 ? 2 : 1;
       case Stage::kNearest:
+      case Stage::kPolish:
         return kDlsIterationUnits;
       case Stage::kIdle:
       case Stage::kWarm:
@@ -107,6 +113,10 @@ class Search {
         return Refine<S>::rank_step(*this, j);
       case Stage::kGolden:
         return Refine<S>::golden_step(*this, j);
+      case Stage::kSingular:
+        return Singular<S>::step(*this, j);
+      case Stage::kPolish:
+        return Singular<S>::polish_step(*this, j);
       case Stage::kNearest:
         return nearest_step(j);
       case Stage::kIdle:
@@ -119,6 +129,7 @@ class Search {
   // TiagoArmIk::conclude ends a search with warm_step, finish and settle; Refine is stage 4.
   friend class ::teleop::kinematics::TiagoArmIk<S>;
   friend struct Refine<S>;
+  friend struct Singular<S>;
 
   static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the grid indices hold
 
@@ -240,6 +251,7 @@ class Search {
     j.sample_.all = {};
     j.k_ = -1;
     j.stage_ = Stage::kScan;
+    Singular<S>::reset(*this, j);
     next_scan_sample(j);
   }
 
@@ -267,6 +279,8 @@ class Search {
           j.best_d_ = d;
           j.have_ = true;
         }
+      } else if (config_.singular_candidates > 0) {
+        Singular<S>::track(*this, j, c);
       }
     }
     if (j.have_ && !j.tracking_) {
@@ -280,7 +294,8 @@ class Search {
     if (j.have_) {
       return finish(j, j.found_.q);
     }
-    Refine<S>::begin(*this, j);  // stage 4 (tiago_ik_refine.hpp)
+    // Stage 3b (tiago_ik_singular.hpp), then stage 4 (tiago_ik_refine.hpp).
+    Singular<S>::next(*this, j);
   }
 
   /// 5. Nothing exact inside the limits: a fixed number of DLS iterations (joint limits
@@ -408,6 +423,8 @@ class Search {
   S local_step_{};
   S golden_ratio_{};
   DlsConfig<S> dls_{};
+  DlsConfig<S> polish_{};  ///< the singular stage's polish: light damping, small steps
+  S singular_sin2_{};
 };
 
 }  // namespace teleop::kinematics::tiago_ik_detail
