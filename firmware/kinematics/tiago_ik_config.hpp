@@ -16,7 +16,7 @@ struct TiagoIkConfig {
   int local_steps = 8;            ///< warm: q1 steps tried each side of q_prev[0]
   double local_step_rad = 0.015;  ///< warm: their size [rad]
   int bisection_steps = 10;       ///< moving a found q1 back toward q_prev[0]
-  int golden_steps = 18;          ///< per refined (branch, sample) pair
+  int golden_steps = 40;          ///< per refined (branch, sample) pair
   int golden_candidates = 16;     ///< how many pairs are refined when no sample is feasible
   int dls_iterations = 30;        ///< nearest-pose refinement when nothing is feasible
   double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]
@@ -41,6 +41,12 @@ struct TiagoIkConfig {
   int singular_steps = 40;
   double singular_sin = 0.5;
   int polish_iterations = 6;
+  /// Stage 4: a refined pair whose best score is above -polish_window_rad (nearly feasible)
+  /// is polished the same way.
+  double polish_window_rad = 0.01;
+  /// The scan's samples only where the elbow reaches (tiago_ik_q1_grid.hpp), not over q1's
+  /// whole range.
+  bool elbow_intervals = true;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -61,6 +67,8 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.dls_iterations = 8;
     c.slack_fraction = 0.0;
     c.singular_candidates = 0;
+    c.polish_iterations = 0;
+    c.elbow_intervals = false;
   } else if constexpr (sizeof(S) < sizeof(double)) {
     // float: 2e-6 rad, above its rounding, well below the 1e-5 a caller may ask of it.
     c.slack_fraction = 0.02;

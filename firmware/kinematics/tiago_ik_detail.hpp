@@ -39,6 +39,8 @@ struct Geometry {
   /// The elbow's circle-sphere equation |rot(h4, q4) pe - qe| = d, with pe = w - p4 and
   /// qe = s - p4, as rho cos(q4 - phi) = k0 - d^2 / 2 [m^2].
   CircleSphereForm<S> elbow;
+  /// The band of |w' - s|^2 the elbow spans with q4 inside its soft limits [m^2].
+  S elbow_d2_lo, elbow_d2_hi;
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
@@ -103,6 +105,24 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   g.v7 = v / math::norm(v);
 
   g.elbow = sp3_form(V3<S>(g.wrist - g.p[3]), V3<S>(g.shoulder - g.p[3]), g.h[3]);
+  {
+    // d^2 = 2 k0 - 2 rho cos(q4 - phi): its extremes over q4's limits (the ends, and phi or
+    // phi + pi inside them).
+    const S two_pi = S(2) * math::pi<S>();
+    const S phi = g.elbow.form.phi;
+    const S lo4 = chain.lower(3);
+    const S hi4 = chain.upper(3);
+    S c_max = math::max(math::cos(lo4 - phi), math::cos(hi4 - phi));
+    S c_min = math::min(math::cos(lo4 - phi), math::cos(hi4 - phi));
+    if (!(phi + two_pi * math::floor((hi4 - phi) / two_pi) < lo4)) {
+      c_max = S(1);
+    }
+    if (!(phi + math::pi<S>() + two_pi * math::floor((hi4 - phi - math::pi<S>()) / two_pi) < lo4)) {
+      c_min = S(-1);
+    }
+    g.elbow_d2_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho * c_max);
+    g.elbow_d2_hi = S(2) * (g.elbow.k0 - g.elbow.form.rho * c_min);
+  }
 
   g.c23 = g.h[1].dot(g.h[2]);
   g.n23 = g.h[1].cross(g.h[2]);
@@ -480,6 +500,7 @@ template <class S>
 struct ElbowReach {
   bool reachable;
   S best_q1;  ///< unreachable: the q1 that misses least
+  S a, r, theta0;  ///< |w' - s|^2 = a - 2 r cos(q1 - theta0) [m^2]
 };
 
 /// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
@@ -533,12 +554,12 @@ template <class S>
   const S band_hi = S(2) * (g.elbow.k0 + g.elbow.form.rho);
   const S band_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho);
   if (d2_min > band_hi) {
-    return {false, at_max};  // too far for every q1: the q1 that comes nearest
+    return {false, at_max, a, r, theta0};  // too far for every q1: the q1 that comes nearest
   }
   if (d2_max < band_lo) {
-    return {false, at_min};  // too close for every q1
+    return {false, at_min, a, r, theta0};  // too close for every q1
   }
-  return {true, at_max};
+  return {true, at_max, a, r, theta0};
 }
 
 }  // namespace teleop::kinematics::tiago_ik_detail

@@ -10,6 +10,7 @@
 
 #include "firmware/kinematics/ik_result.hpp"
 #include "firmware/kinematics/tiago_ik_detail.hpp"
+#include "firmware/kinematics/tiago_ik_q1_grid.hpp"
 
 namespace teleop::kinematics {
 
@@ -130,11 +131,14 @@ class TiagoIkJob {
   std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
   std::size_t refine_count_ = 0;
   Golden golden_{};
+  tiago_ik_detail::ElbowReach<S> elbow_{};  ///< warm: the elbow's reach over q1
+  tiago_ik_detail::Q1Grid<S> grid_{};       ///< scan, rank: the q1 samples
   /// The grid sample nearest the wrist singularity of each arm branch (branch & 3) with
   /// joints 1-4 and 6 feasible, for the singular stage: its squared sine (1: none) and q1.
   std::array<S, 4> sing_sin2_{};
   std::array<S, 4> sing_q1_{};
   int sing_tried_ = 0;  ///< singular: candidates refined so far
+  bool polish_refine_ = false;  ///< the polish came from stage 4 (else from the singular stage)
   Joints dls_q_{};
   int dls_iteration_ = 0;
   IkResult<S, 7> result_{};

@@ -52,10 +52,9 @@ struct Refine {
     typename Job::Golden& g = j.golden_;
     const S ratio = s.golden_ratio_;
     if (g.step < 0) {
-      const S around = s.grid_q1(j.ranked_.sample[j.refine_]);
+      const S around = s.grid_q1(j, j.ranked_.sample[j.refine_]);
       g.branch = j.ranked_.branch[j.refine_];
-      g.a = math::max(s.geo_.lo[0], around - s.step_);
-      g.b = math::min(s.geo_.hi[0], around + s.step_);
+      grid_bracket(j.grid_, around, g.a, g.b);
       g.x1 = g.b - ratio * (g.b - g.a);
       g.x2 = g.a + ratio * (g.b - g.a);
       g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
@@ -97,7 +96,22 @@ struct Refine {
     if (g.best.score() > j.best_any_.score()) {
       j.best_any_ = g.best;
     }
-    g.step = -1;
+    // Nearly feasible (a window of a point, where two limits cross): polished by DLS
+    // (Singular::polish_step), which comes back to next_pair when it does not converge.
+    if (s.config_.polish_iterations > 0 && g.best.complete && g.best.score() > -s.polish_window_) {
+      s.start_point(j, g.best);
+      j.dls_iteration_ = 0;
+      j.polish_refine_ = true;
+      j.stage_ = Stage::kPolish;
+      return;
+    }
+    next_pair(s, j);
+  }
+
+  /// The next ranked pair (none left: stage 5).
+  static void next_pair(const Search<S>& s, Job& j) noexcept {
+    j.golden_.step = -1;
+    j.stage_ = Stage::kGolden;
     ++j.refine_;
     if (!(j.refine_ < j.refine_count_ && j.spent_ < s.config_.max_evaluations)) {
       s.begin_nearest(j, j.best_any_);
@@ -114,7 +128,7 @@ struct Refine {
         if (j.spent_ >= s.config_.max_evaluations) {
           break;
         }
-        s.begin_sample(j, s.grid_q1(j.k_));
+        s.begin_sample(j, s.grid_q1(j, j.k_));
         return;
       }
       offer_maxima(s, j);  // k = n + 1: the last sample, no evaluation

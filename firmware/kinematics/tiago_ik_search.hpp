@@ -56,7 +56,6 @@ class Search {
       n *= 2;
     }
     config_.scan_intervals = n;
-    step_ = (geo_.hi[0] - geo_.lo[0]) / math::from_double<S>(config_.scan_intervals);
     band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
@@ -68,6 +67,7 @@ class Search {
     polish_ = DlsConfig<S>{config_.polish_iterations, math::from_double<S>(1e-3),
                            math::from_double<S>(0.1), math::from_double<S>(0.05)};
     singular_sin2_ = math::square(math::from_double<S>(config_.singular_sin));
+    polish_window_ = math::from_double<S>(config_.polish_window_rad);
   }
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
@@ -133,9 +133,9 @@ class Search {
 
   static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the grid indices hold
 
-  /// q1 at grid index k of 0..scan_intervals.
-  S grid_q1(int k) const noexcept {
-    return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
+  /// q1 at grid index k of 0..scan_intervals (of the job's grid, tiago_ik_q1_grid.hpp).
+  S grid_q1(const Job& j, int k) const noexcept {
+    return tiago_ik_detail::grid_q1(j.grid_, k, config_.scan_intervals);
   }
 
   // ---- Stage steps. Each is one slice-able step of the search; together they are the
@@ -156,6 +156,7 @@ class Search {
     }
     // Out of the elbow's reach for every q1 (closed form): straight to the nearest pose.
     const ElbowReach<S> reach = elbow_reach(geo_, j.target_.wrist);
+    j.elbow_ = reach;
     if (!reach.reachable) {
       if (j.tracking_) {
         return begin_nearest(j, j.warm_);
@@ -251,6 +252,11 @@ class Search {
     j.sample_.all = {};
     j.k_ = -1;
     j.stage_ = Stage::kScan;
+    if (config_.elbow_intervals) {
+      elbow_q1_grid(geo_, j.elbow_, config_.scan_intervals, j.grid_);
+    } else {
+      full_q1_grid(geo_, config_.scan_intervals, j.grid_);
+    }
     Singular<S>::reset(*this, j);
     next_scan_sample(j);
   }
@@ -260,7 +266,7 @@ class Search {
     if (j.k_ > n || j.spent_ >= config_.max_evaluations) {
       return end_scan(j);
     }
-    begin_sample(j, j.k_ < 0 ? j.seed_[0] : grid_q1(bit_reversed(j.k_, n)));
+    begin_sample(j, j.k_ < 0 ? j.seed_[0] : grid_q1(j, bit_reversed(j.k_, n)));
   }
 
   void scan_step(Job& j) const noexcept {
@@ -417,7 +423,6 @@ class Search {
   Geometry<S> geo_;
   TiagoIkConfig config_;
   IkTolerance<S> tol_;
-  S step_{};
   S band_{};
   S warm_jump_{};
   S local_step_{};
@@ -425,6 +430,7 @@ class Search {
   DlsConfig<S> dls_{};
   DlsConfig<S> polish_{};  ///< the singular stage's polish: light damping, small steps
   S singular_sin2_{};
+  S polish_window_{};
 };
 
 }  // namespace teleop::kinematics::tiago_ik_detail

@@ -76,8 +76,7 @@ struct Singular {
     j.sing_sin2_[a] = s.singular_sin2_;  // tried
     typename Job::Golden& g = j.golden_;
     g.branch = static_cast<std::uint8_t>(a);
-    g.a = math::max(s.geo_.lo[0], j.sing_q1_[a] - s.step_);
-    g.b = math::min(s.geo_.hi[0], j.sing_q1_[a] + s.step_);
+    grid_bracket(j.grid_, j.sing_q1_[a], g.a, g.b);
     g.step = -1;
     j.stage_ = Stage::kSingular;
   }
@@ -122,10 +121,12 @@ struct Singular {
     }
     s.start_point(j, c);
     j.dls_iteration_ = 0;
+    j.polish_refine_ = false;
     j.stage_ = Stage::kPolish;
   }
 
-  /// One DLS iteration of the split answer; converged: the answer, else the next branch.
+  /// One DLS iteration of the split answer (or of stage 4's nearly feasible one); converged:
+  /// the answer, else the stage's next branch (or ranked pair).
   static void polish_step(const Search<S>& s, Job& j) noexcept {
     const bool more = dls_iteration(s.chain_, j.goal_, j.dls_q_, s.polish_, S(0), s.tol_);
     if (more && ++j.dls_iteration_ < s.config_.polish_iterations) {
@@ -136,6 +137,9 @@ struct Singular {
     pose_error(s.chain_, j.dls_q_, j.goal_, pe, oe);
     if (classify(pe, oe, s.tol_) == IkStatus::kSolved) {
       return s.finish(j, j.dls_q_);
+    }
+    if (j.polish_refine_) {
+      return Refine<S>::next_pair(s, j);
     }
     next(s, j);
   }
