@@ -47,6 +47,10 @@ struct TiagoIkConfig {
   /// The scan's samples only where the elbow reaches (tiago_ik_q1_grid.hpp), not over q1's
   /// whole range.
   bool elbow_intervals = true;
+  /// Stage 4 ranks every (sample, branch) pair by score, not only the grid's local maxima:
+  /// a window of a point (two limits crossing) between samples is a local maximum of the
+  /// score only at its own scale.
+  bool rank_all = true;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -69,6 +73,7 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.singular_candidates = 0;
     c.polish_iterations = 0;
     c.elbow_intervals = false;
+    c.rank_all = false;
   } else if constexpr (sizeof(S) < sizeof(double)) {
     // float: 2e-6 rad, above its rounding, well below the 1e-5 a caller may ask of it.
     c.slack_fraction = 0.02;

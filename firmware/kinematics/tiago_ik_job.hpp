@@ -128,6 +128,7 @@ class TiagoIkJob {
   Sample sample_{};
   Ranked ranked_{};
   std::array<Row, 2> window_{};  ///< rank: scores of samples k - 2 and k - 1
+  std::array<bool, tiago_ik_detail::kBranches> window_partial_{};  ///< of sample k - 1
   std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
   std::size_t refine_count_ = 0;
   Golden golden_{};

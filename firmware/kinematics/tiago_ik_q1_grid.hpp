@@ -52,6 +52,21 @@ S grid_q1(const Q1Grid<S>& q, int k, int n) noexcept {
   return math::min(q.hi[i], S(q.lo[i] + (p - q.off[i]) * q.scale[i]));
 }
 
+/// How many interval ends lie inside q1's range (the ends between intervals), which the
+/// scan samples first: the elbow reaches its stretch or a q4 limit there, the one q1 of a
+/// target built with the elbow there and another joint at a limit.
+template <class S>
+int inner_ends(const Q1Grid<S>& q) noexcept {
+  return 2 * static_cast<int>(q.count) - 2;
+}
+
+/// Inner end e of 0..inner_ends() - 1: the end of interval e / 2, then the start of the next.
+template <class S>
+S inner_end(const Q1Grid<S>& q, int e) noexcept {
+  const auto i = static_cast<std::size_t>(e / 2);
+  return e % 2 == 0 ? q.hi[i] : q.lo[i + 1];
+}
+
 /// The bracket of one grid spacing either side of q1, inside q1's interval.
 template <class S>
 void grid_bracket(const Q1Grid<S>& q, S q1, S& a, S& b) noexcept {
@@ -100,16 +115,20 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
   Q1Grid<S> q;
   const S lo = g.lo[0];
   const S hi = g.hi[0];
+  // An arc that misses q1's range by less than `pad` still counts, as the limit it almost
+  // touches: an arc that ends on a limit of q1 (a pose built there) must not be lost to
+  // rounding.
+  const S pad = math::max(S(g.slack * S(10)), math::from_double<S>(1e-12));
   for (std::size_t a = 0; a < arcs; ++a) {
     // Shift the arc by whole turns to its first copy that ends above lo, then take every
     // copy that starts below hi (q1's range is under a turn: at most two).
     const S turns = math::floor((lo - y[a]) / two_pi) + S(1);
     S xa = x[a] + two_pi * turns;
     S ya = y[a] + two_pi * turns;
-    for (int copy = 0; copy < 2 && !(xa > hi); ++copy) {
-      const S l = math::max(lo, xa);
-      const S h = math::min(hi, ya);
-      if (!(h < l) && q.count < Q1Grid<S>::kMax) {
+    for (int copy = 0; copy < 2 && !(xa > hi + pad); ++copy) {
+      const S l = math::clamp(xa, lo, hi);
+      const S h = math::clamp(ya, lo, hi);
+      if (!(ya < lo - pad) && q.count < Q1Grid<S>::kMax) {
         // Insert sorted by lo, merging with an overlapping neighbour.
         std::size_t i = q.count;
         while (i > 0 && l < q.lo[i - 1]) {

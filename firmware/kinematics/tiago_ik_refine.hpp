@@ -46,49 +46,41 @@ struct Refine {
   }
 
   /// Golden-section maximisation of one branch's score over a ranked sample's
-  /// neighbourhood; stops at the first feasible point. One step: the bracket (two
-  /// evaluations), then one evaluation per section.
+  /// neighbourhood, kept as a bracketing triple (a, x1, b) with x1 the best point so far,
+  /// starting at the sample itself (a local maximum of the grid): it never ends below the
+  /// sample, and a score that is not unimodal over the bracket (a branch swap, a kink
+  /// where two limits cross) still converges to a local maximum. Stops at the first
+  /// feasible point. One step: the sample (one evaluation), then one evaluation a section.
   static void golden_step(const Search<S>& s, Job& j) noexcept {
     typename Job::Golden& g = j.golden_;
-    const S ratio = s.golden_ratio_;
     if (g.step < 0) {
-      const S around = s.grid_q1(j, j.ranked_.sample[j.refine_]);
+      g.x1 = s.grid_q1(j, j.ranked_.sample[j.refine_]);
       g.branch = j.ranked_.branch[j.refine_];
-      grid_bracket(j.grid_, around, g.a, g.b);
-      g.x1 = g.b - ratio * (g.b - g.a);
-      g.x2 = g.a + ratio * (g.b - g.a);
+      grid_bracket(j.grid_, g.x1, g.a, g.b);
       g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
-      g.c2 = solve_branch(s.geo_, j.target_, g.x2, g.branch, j.seed_);
-      g.best = g.c1.score() > g.c2.score() ? g.c1 : g.c2;
-      j.spent_ += 2;
+      ++j.spent_;
       g.step = 0;
     } else {
-      if (g.c1.score() > g.c2.score()) {
-        g.b = g.x2;
-        g.x2 = g.x1;
-        g.c2 = g.c1;
-        g.x1 = g.b - ratio * (g.b - g.a);
-        g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
-      } else {
-        g.a = g.x1;
-        g.x1 = g.x2;
+      // The probe goes into the larger side, 0.382 of the way.
+      const S inner = S(1) - s.golden_ratio_;
+      const bool right = g.b - g.x1 > g.x1 - g.a;
+      const S u = right ? g.x1 + inner * (g.b - g.x1) : g.x1 - inner * (g.x1 - g.a);
+      g.c2 = solve_branch(s.geo_, j.target_, u, g.branch, j.seed_);
+      if (g.c2.score() > g.c1.score()) {
+        (right ? g.a : g.b) = g.x1;
+        g.x1 = u;
         g.c1 = g.c2;
-        g.x2 = g.a + ratio * (g.b - g.a);
-        g.c2 = solve_branch(s.geo_, j.target_, g.x2, g.branch, j.seed_);
+      } else {
+        (right ? g.b : g.a) = u;
       }
       ++g.step;
       ++j.spent_;
     }
+    g.best = g.c1;
     // The loop test of the next section (or the end of this pair).
-    if (g.step < s.config_.golden_steps && j.spent_ < s.config_.max_evaluations) {
-      for (const Candidate<S>* c : {&g.c1, &g.c2}) {
-        if (c->score() > g.best.score()) {
-          g.best = *c;
-        }
-      }
-      if (!g.best.feasible()) {
-        return;  // the next section
-      }
+    if (g.step < s.config_.golden_steps && j.spent_ < s.config_.max_evaluations &&
+        !g.best.feasible()) {
+      return;  // the next section
     }
     if (g.best.feasible()) {
       return s.finish(j, g.best.q);
@@ -146,13 +138,22 @@ struct Refine {
       const S sc = j.window_[1][b];
       const bool left_ok = m == 0 || !(j.window_[0][b] > sc);
       const bool right_ok = m == n || !(all[b].score() > sc);
-      if (left_ok && right_ok) {
+      // Branches cut together (their shared elbow or shoulder failed) have one score: one
+      // of them is offered, the rest would only crowd the ranking.
+      bool repeat = false;
+      for (std::uint8_t c = 0; c < b && s.config_.elbow_intervals; ++c) {
+        repeat = repeat || (j.window_[1][c] == sc && j.window_partial_[c] && j.window_partial_[b]);
+      }
+      // (rank_all: every complete pair; a partial one's score only bounds its true score.)
+      const bool all_ok = s.config_.rank_all && !j.window_partial_[b];
+      if ((all_ok || (left_ok && right_ok)) && !repeat) {
         j.ranked_.offer(sc, static_cast<std::uint8_t>(m), b);
       }
     }
     j.window_[0] = j.window_[1];
     for (std::uint8_t b = 0; b < kBranches; ++b) {
       j.window_[1][b] = all[b].score();
+      j.window_partial_[b] = !all[b].complete;
     }
     ++j.k_;
   }

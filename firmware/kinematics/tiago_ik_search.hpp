@@ -250,13 +250,14 @@ class Search {
     j.have_ = false;
     j.best_d_ = S(0);
     j.sample_.all = {};
-    j.k_ = -1;
     j.stage_ = Stage::kScan;
     if (config_.elbow_intervals) {
       elbow_q1_grid(geo_, j.elbow_, config_.scan_intervals, j.grid_);
     } else {
       full_q1_grid(geo_, config_.scan_intervals, j.grid_);
     }
+    // The intervals' inner ends first (k < -1), then q_prev[0] (k = -1), then the grid.
+    j.k_ = -1 - inner_ends(j.grid_);
     Singular<S>::reset(*this, j);
     next_scan_sample(j);
   }
@@ -266,7 +267,10 @@ class Search {
     if (j.k_ > n || j.spent_ >= config_.max_evaluations) {
       return end_scan(j);
     }
-    begin_sample(j, j.k_ < 0 ? j.seed_[0] : grid_q1(j, bit_reversed(j.k_, n)));
+    const int ends = inner_ends(j.grid_);
+    begin_sample(j, j.k_ < -1   ? inner_end(j.grid_, j.k_ + 1 + ends)
+                    : j.k_ < 0 ? j.seed_[0]
+                               : grid_q1(j, bit_reversed(j.k_, n)));
   }
 
   void scan_step(Job& j) const noexcept {
