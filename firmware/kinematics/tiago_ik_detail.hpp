@@ -467,6 +467,31 @@ Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, s
   return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw, split_below);
 }
 
+/// Both wrist solutions of one arm branch (elbow and shoulder bits of `branch`) at q1: the
+/// one of better score (the refinement of a pair whose wrist was never evaluated).
+template <class S>
+Candidate<S> solve_best_wrist(const Geometry<S>& g, const WristTarget<S>& t, S q1,
+                              std::uint8_t branch, const Joints<S>& ref) noexcept {
+  const std::size_t ie = branch & 1U;
+  const std::size_t is = (branch >> 1U) & 1U;
+  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref, is);
+  const M3<S> r4 = upper_arm_rotation(g, e.r1, sh.q2[is], sh.q3[is], e.q4[ie]);
+  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+  Candidate<S> best;
+  for (std::size_t iw = 0; iw < 2; ++iw) {
+    Candidate<S> c;
+    c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
+    c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+    c.wrist_sin2 = w.sin2;
+    finish(g, c, combined_reach(g, e.reach, sh.reach));
+    if (iw == 0 || c.score() > best.score()) {
+      best = c;
+    }
+  }
+  return best;
+}
+
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
 /// branch's work. Exact for small steps, where the nearest branch is the one `ref` is on.
 /// Out of line so that its stages are not in the caller's frame, which every deeper stage

@@ -57,7 +57,7 @@ struct Refine {
       g.x1 = s.grid_q1(j, j.ranked_.sample[j.refine_]);
       g.branch = j.ranked_.branch[j.refine_];
       grid_bracket(j.grid_, g.x1, g.a, g.b);
-      g.c1 = solve_branch(s.geo_, j.target_, g.x1, g.branch, j.seed_);
+      g.c1 = evaluate(s, j, g.x1);
       ++j.spent_;
       g.step = 0;
     } else {
@@ -65,7 +65,7 @@ struct Refine {
       const S inner = S(1) - s.golden_ratio_;
       const bool right = g.b - g.x1 > g.x1 - g.a;
       const S u = right ? g.x1 + inner * (g.b - g.x1) : g.x1 - inner * (g.x1 - g.a);
-      g.c2 = solve_branch(s.geo_, j.target_, u, g.branch, j.seed_);
+      g.c2 = evaluate(s, j, u);
       if (g.c2.score() > g.c1.score()) {
         (right ? g.a : g.b) = g.x1;
         g.x1 = u;
@@ -98,6 +98,15 @@ struct Refine {
       return;
     }
     next_pair(s, j);
+  }
+
+  /// The refined pair's branch at q1: with rank_all, the better of its two wrist solutions
+  /// (a pair cut before its wrist was ranked for its elbow and shoulder only).
+  static Candidate<S> evaluate(const Search<S>& s, const Job& j, S q1) noexcept {
+    if (s.config_.rank_all) {
+      return solve_best_wrist(s.geo_, j.target_, q1, j.golden_.branch, j.seed_);
+    }
+    return solve_branch(s.geo_, j.target_, q1, j.golden_.branch, j.seed_);
   }
 
   /// The next ranked pair (none left: stage 5).
