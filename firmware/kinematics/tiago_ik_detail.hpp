@@ -41,6 +41,7 @@ struct Geometry {
   CircleSphereForm<S> elbow;
   /// The band of |w' - s|^2 the elbow spans with q4 inside its soft limits [m^2].
   S elbow_d2_lo, elbow_d2_hi;
+  S elbow_d2_at_lo4, elbow_d2_at_hi4;  ///< |w' - s|^2 with q4 at each soft limit [m^2]
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
@@ -112,6 +113,8 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
     const S phi = g.elbow.form.phi;
     const S lo4 = chain.lower(3);
     const S hi4 = chain.upper(3);
+    g.elbow_d2_at_lo4 = S(2) * (g.elbow.k0 - g.elbow.form.rho * math::cos(lo4 - phi));
+    g.elbow_d2_at_hi4 = S(2) * (g.elbow.k0 - g.elbow.form.rho * math::cos(hi4 - phi));
     S c_max = math::max(math::cos(lo4 - phi), math::cos(hi4 - phi));
     S c_min = math::min(math::cos(lo4 - phi), math::cos(hi4 - phi));
     if (!(phi + two_pi * math::floor((hi4 - phi) / two_pi) < lo4)) {

@@ -25,6 +25,11 @@ struct Q1Grid {
   std::array<S, kMax> scale{};     ///< q1 per unit of the virtual line (1, or < 1 when padded)
   std::size_t count = 0;
   S step{};  ///< grid spacing on the virtual line
+  /// q1 the scan samples after the grid (which misses a window of a point): the intervals'
+  /// inner ends, and the q1 at which the elbow reaches a limit of q4 (the one q1 of a target
+  /// built with q4 at a limit and another joint at one).
+  std::array<S, 10> extra{};
+  int extra_count = 0;
 };
 
 /// q1's whole soft range: the plain grid.
@@ -36,6 +41,7 @@ void full_q1_grid(const Geometry<S>& g, int n, Q1Grid<S>& out) noexcept {
   out.off[0] = S(0);
   out.scale[0] = S(1);
   out.step = (g.hi[0] - g.lo[0]) / math::from_double<S>(n);
+  out.extra_count = 0;
 }
 
 /// q1 at grid index k of 0..n (n: the end of the last interval).
@@ -52,20 +58,6 @@ S grid_q1(const Q1Grid<S>& q, int k, int n) noexcept {
   return math::min(q.hi[i], S(q.lo[i] + (p - q.off[i]) * q.scale[i]));
 }
 
-/// How many interval ends lie inside q1's range (the ends between intervals), which the
-/// scan samples first: the elbow reaches its stretch or a q4 limit there, the one q1 of a
-/// target built with the elbow there and another joint at a limit.
-template <class S>
-int inner_ends(const Q1Grid<S>& q) noexcept {
-  return 2 * static_cast<int>(q.count) - 2;
-}
-
-/// Inner end e of 0..inner_ends() - 1: the end of interval e / 2, then the start of the next.
-template <class S>
-S inner_end(const Q1Grid<S>& q, int e) noexcept {
-  const auto i = static_cast<std::size_t>(e / 2);
-  return e % 2 == 0 ? q.hi[i] : q.lo[i + 1];
-}
 
 /// The bracket of one grid spacing either side of q1, inside q1's interval.
 template <class S>
@@ -87,6 +79,22 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
     return;  // the distance does not depend on q1
   }
   const S two_r = S(2) * e.r;
+  const S two_pi_ = S(2) * math::pi<S>();
+  // The q1 where q4 is at a limit: |w' - s|^2 = its d^2 there.
+  for (const S d2 : {g.elbow_d2_at_lo4, g.elbow_d2_at_hi4}) {
+    const S c = (e.a - d2) / two_r;
+    if (c > S(1) || c < S(-1)) {
+      continue;
+    }
+    const S u = math::acos(c);
+    for (const S q1 : {S(e.theta0 + u), S(e.theta0 - u)}) {
+      // The copy of q1 inside the range, if any (the range is under a turn).
+      const S w = q1 + two_pi_ * (math::floor((g.hi[0] - q1) / two_pi_));
+      if (!(w < g.lo[0]) && out.extra_count < 10) {
+        out.extra[static_cast<std::size_t>(out.extra_count++)] = w;
+      }
+    }
+  }
   const S c_lo = (e.a - g.elbow_d2_hi) / two_r;  // cos(q1 - theta0) in [c_lo, c_hi]
   const S c_hi = (e.a - g.elbow_d2_lo) / two_r;
   if (!(c_hi < S(1)) && !(c_lo > S(-1))) {
@@ -160,6 +168,14 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
   q.count = m + 1;
   if (q.count == 1 && !(q.lo[0] > lo) && !(q.hi[0] < hi)) {
     return;  // the whole range: the plain grid, bit for bit
+  }
+  q.extra = out.extra;
+  q.extra_count = out.extra_count;
+  for (std::size_t i = 0; i + 1 < q.count; ++i) {
+    if (q.extra_count + 2 <= 10) {
+      q.extra[static_cast<std::size_t>(q.extra_count++)] = q.hi[i];
+      q.extra[static_cast<std::size_t>(q.extra_count++)] = q.lo[i + 1];
+    }
   }
   S total = S(0);
   for (std::size_t i = 0; i < q.count; ++i) {

@@ -256,19 +256,17 @@ class Search {
     } else {
       full_q1_grid(geo_, config_.scan_intervals, j.grid_);
     }
-    // The intervals' inner ends first (k < -1), then q_prev[0] (k = -1), then the grid.
-    j.k_ = -1 - inner_ends(j.grid_);
+    j.k_ = -1;  // q_prev[0], then the grid (k = 0..n), then its extra points
     Singular<S>::reset(*this, j);
     next_scan_sample(j);
   }
 
   void next_scan_sample(Job& j) const noexcept {
     const int n = config_.scan_intervals;
-    if (j.k_ > n || j.spent_ >= config_.max_evaluations) {
+    if (j.k_ > n + j.grid_.extra_count || j.spent_ >= config_.max_evaluations) {
       return end_scan(j);
     }
-    const int ends = inner_ends(j.grid_);
-    begin_sample(j, j.k_ < -1   ? inner_end(j.grid_, j.k_ + 1 + ends)
+    begin_sample(j, j.k_ > n   ? j.grid_.extra[static_cast<std::size_t>(j.k_ - n - 1)]
                     : j.k_ < 0 ? j.seed_[0]
                                : grid_q1(j, bit_reversed(j.k_, n)));
   }
