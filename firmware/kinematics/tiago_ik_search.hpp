@@ -60,6 +60,11 @@ class Search {
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
     golden_ratio_ = math::from_double<S>(0.61803398874989485);
+    pull_tolerance_ = local_step_ / math::from_double<S>(static_cast<double>(
+                                        1 << math::clamp(config_.bisection_steps, 0, 30)));
+    tenth_ = math::from_double<S>(0.1);
+    pull_window_ = math::max(pull_tolerance_, S(band_ / S(8)));
+    pull_aim_ = pull_window_ / S(2);
     geo_.slack = tol_.orientation_rad * math::from_double<S>(config_.slack_fraction);
     geo_.shoulder_slack = geo_.slack * geo_.slack;
     dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
@@ -206,12 +211,17 @@ class Search {
     const S sign = j.side_ == 0 ? S(1) : S(-1);
     const S from = j.seed_[0] + sign * local_step_ * S(j.k_ - 1);
     const S q1 = j.seed_[0] + sign * local_step_ * S(j.k_);
+    bool other_side = true;
     if (!(q1 > geo_.hi[0] || q1 < geo_.lo[0])) {
       const Candidate<S> c = solve_branch(geo_, j.target_, q1, j.warm_.branch, j.seed_);
       ++j.spent_;
+      // The first step up qualifies and the score, linear in q1 over a step (one limit
+      // active), falls the other way below the band: the step down cannot qualify.
+      other_side = !(j.k_ == 1 && j.side_ == 0 && j.warm_.feasible() &&
+                     S(j.warm_.score() + j.warm_.score() - c.score()) < band_);
       if (c.feasible() && max_step(c.q, j.seed_) <= warm_jump_ &&
           (!(c.score() < band_) || !j.warm_.feasible())) {
-        const Candidate<S> p = pull_toward(j, c, from);
+        const Candidate<S> p = pull_toward(j, c, from, j.warm_.score(), j.k_ == 1);
         const S d = distance2(p.q, j.seed_);
         if (!j.have_ || d < j.best_d_) {
           j.found_ = p;
@@ -220,7 +230,7 @@ class Search {
         }
       }
     }
-    if (j.side_ == 0) {
+    if (j.side_ == 0 && (other_side || !j.have_)) {
       j.side_ = 1;
       return;
     }
@@ -376,22 +386,51 @@ class Search {
                                        half_index(half), j.seed_, j.sample_.all);
   }
 
-  /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
-  /// keeping a score of min(limit band, its score): q1 moves no further than it must.
-  Candidate<S> pull_toward(Job& j, const Candidate<S>& feasible, S from) const noexcept {
+  /// Moves a feasible answer's q1 back toward `from` (where its branch does not qualify) by
+  /// false position (Illinois) on score - keep, keep = min(limit band, its score), down to
+  /// the precision bisection_steps halvings of a local step would give: q1 moves no further
+  /// than it must. The score is about linear in q1 over a local step (one limit is
+  /// active), so one or two evaluations usually do. `from_score`: the branch's score at
+  /// `from` when known (has_from), else the first step bisects.
+  Candidate<S> pull_toward(Job& j, const Candidate<S>& feasible, S from, S from_score,
+                           bool has_from) const noexcept {
     const S keep = math::min(band_, feasible.score());
     Candidate<S> best = feasible;
     S in = feasible.q[0];
     S out = from;
+    // Aimed a little inside the band's edge, and done once within pull_window_ of it.
+    S g_in = feasible.score() - keep - pull_aim_;
+    S g_out = from_score - keep - pull_aim_;
+    bool slope = has_from && g_out < S(0);
+    int last = 0;  // the side the previous step moved: +1 in, -1 out
     for (int i = 0; i < config_.bisection_steps; ++i) {
-      const S mid = (in + out) / S(2);
-      const Candidate<S> c = solve_branch(geo_, j.target_, mid, feasible.branch, j.seed_);
+      if (!(math::abs(in - out) > pull_tolerance_) || !(g_in + pull_aim_ > pull_window_)) {
+        break;
+      }
+      S x = (in + out) / S(2);
+      if (slope && g_in - g_out > S(0)) {
+        // Kept off the ends by a tenth of the bracket so that a bad slope still shrinks it.
+        const S t = math::clamp(S(g_in / (g_in - g_out)), tenth_, S(S(1) - tenth_));
+        x = in + (out - in) * t;
+      }
+      const Candidate<S> c = solve_branch(geo_, j.target_, x, feasible.branch, j.seed_);
       ++j.spent_;
       if (c.feasible() && !(c.score() < keep)) {
         best = c;
-        in = mid;
+        in = x;
+        g_in = c.score() - keep - pull_aim_;
+        if (last > 0) {
+          g_out /= S(2);
+        }
+        last = 1;
       } else {
-        out = mid;
+        out = x;
+        g_out = c.score() - keep - pull_aim_;
+        slope = slope || g_out < S(0);
+        if (last < 0) {
+          g_in /= S(2);
+        }
+        last = -1;
       }
     }
     return best;
@@ -429,6 +468,10 @@ class Search {
   S warm_jump_{};
   S local_step_{};
   S golden_ratio_{};
+  S pull_tolerance_{};  ///< the pull's precision: a local step halved bisection_steps times
+  S tenth_{};
+  S pull_window_{};  ///< a pulled answer's score within this above the band's edge is taken
+  S pull_aim_{};     ///< the false position aims this far above the edge
   DlsConfig<S> dls_{};
   DlsConfig<S> polish_{};  ///< the singular stage's polish: light damping, small steps
   S singular_sin2_{};
