@@ -17,6 +17,10 @@ enum class IkStatus : std::uint8_t {
   /// work budget yet; it continues on the arm's next IK tick, and meanwhile the arm only
   /// closes on the last accepted answer.
   kPending = 4,
+  /// The bounded search found no answer within the limits, and the position is not proven
+  /// unreachable (kOutOfReach) nor the pose with the position reached (kOrientationUnreachable):
+  /// q is the nearest pose it found; the target may be reachable.
+  kNotFound = 5,
 };
 
 template <class S, std::size_t N>

@@ -16,7 +16,7 @@ struct TiagoIkConfig {
   int local_steps = 8;            ///< warm: q1 steps tried each side of q_prev[0]
   double local_step_rad = 0.015;  ///< warm: their size [rad]
   int bisection_steps = 10;       ///< moving a found q1 back toward q_prev[0]
-  int golden_steps = 40;          ///< per refined (branch, sample) pair
+  int golden_steps = 18;          ///< per refined (branch, sample) pair
   int golden_candidates = 16;     ///< how many pairs are refined when no sample is feasible
   int dls_iterations = 30;        ///< nearest-pose refinement when nothing is feasible
   double warm_jump_rad = 0.35;    ///< the warm answer is taken if no joint moves more [rad]

@@ -286,10 +286,15 @@ WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<
   w.sin2 = sin2;
   const S below = split_below < S(0) ? g.degenerate : split_below;
   const bool split = g.wrist_sign != S(0) && !(sin2 > below * below * p1.squaredNorm());
+  // On the singularity itself the circles of subproblem 2 touch, and the root of their
+  // rounded gamma^2 would put q6 a square root of the rounding (1e-8) off it: q6 is the
+  // aligned angle exactly (0, or pi when R567 h7 is on -h5), so that q7 takes the exact rest.
+  const bool aligned = split && split_below < S(0);
+  const S q6_aligned = p1.dot(g.h[4]) * g.wrist_sign > S(0) ? S(0) : math::pi<S>();
   const V3<S> target7 = r567 * g.v7;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     w.q5[i] = -sp1_circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
-    w.q6[i] = sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
+    w.q6[i] = aligned ? q6_aligned : sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
     const M3<S> r56 = math::rotate_columns(
         math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
     w.q7[i] =
@@ -531,14 +536,25 @@ struct ElbowReach {
   S a, r, theta0;  ///< |w' - s|^2 = a - 2 r cos(q1 - theta0) [m^2]
 };
 
+template <class S>
+ElbowReach<S> band_reach(const Geometry<S>& g, const V3<S>& point, S band_lo, S band_hi) noexcept;
+
 /// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
 /// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
 /// missed for every q1 the target is out of reach whatever the other joints do. Out of line
 /// for the same reason as solve_nearest.
 template <class S>
-[[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
-                                            const V3<S>& wrist_target) noexcept {
+[[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g, const V3<S>& wrist_target) noexcept {
+  return band_reach(g, wrist_target, S(2) * (g.elbow.k0 - g.elbow.form.rho),
+                    S(2) * (g.elbow.k0 + g.elbow.form.rho));
+}
+
+/// Whether some q1 in its range puts `point` at a squared distance from the shoulder (with
+/// joint 1 undone) inside [band_lo, band_hi] [m^2]: elbow_reach's closed form for any band.
+template <class S>
+ElbowReach<S> band_reach(const Geometry<S>& g, const V3<S>& point, S band_lo, S band_hi) noexcept {
   const V3<S>& h = g.h[0];
+  const V3<S>& wrist_target = point;
   const V3<S> u = wrist_target - g.p[0];
   const V3<S> v = g.shoulder - g.p[0];
   const S hu = h.dot(u);
@@ -579,8 +595,6 @@ template <class S>
   }
   const S d2_min = a - S(2) * r * cos_max;
   const S d2_max = a - S(2) * r * cos_min;
-  const S band_hi = S(2) * (g.elbow.k0 + g.elbow.form.rho);
-  const S band_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho);
   if (d2_min > band_hi) {
     return {false, at_max, a, r, theta0};  // too far for every q1: the q1 that comes nearest
   }
@@ -588,6 +602,28 @@ template <class S>
     return {false, at_min, a, r, theta0};  // too close for every q1
   }
   return {true, at_max, a, r, theta0};
+}
+
+/// What an answer that does not solve the target can prove (the status it may claim).
+enum class Unreachable : std::uint8_t {
+  kUnproven,  ///< some in-limit configuration might reach it: the search gave up
+  kPose,      ///< the wrist centre it fixes is beyond the elbow (q4 in limits) for every q1
+  kPosition,  ///< and the position too: no wrist centre within the tool length of it is reachable
+};
+
+/// The proof, in closed form: the wrist centre against the elbow's in-limit band, and the
+/// tool point against that band widened by the wrist-to-tool length.
+template <class S>
+Unreachable prove_unreachable(const Geometry<S>& g, const WristTarget<S>& t,
+                              const V3<S>& position) noexcept {
+  if (band_reach(g, t.wrist, g.elbow_d2_lo, g.elbow_d2_hi).reachable) {
+    return Unreachable::kUnproven;
+  }
+  const S tool = math::norm(g.tool_from_wrist);
+  const S lo = math::max(S(0), S(math::sqrt(g.elbow_d2_lo) - tool));
+  const S hi = math::sqrt(g.elbow_d2_hi) + tool;
+  return band_reach(g, position, lo * lo, hi * hi).reachable ? Unreachable::kPose
+                                                            : Unreachable::kPosition;
 }
 
 }  // namespace teleop::kinematics::tiago_ik_detail

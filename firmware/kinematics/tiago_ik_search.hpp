@@ -442,6 +442,14 @@ class Search {
     r.q = q;
     pose_error(chain_, q, j.goal_, r.position_error_m, r.orientation_error_rad);
     r.status = classify(r.position_error_m, r.orientation_error_rad, tol_);
+    if (r.status != IkStatus::kSolved) {
+      // Unreachable only when the closed form proves it (a search that gave up proves nothing).
+      const Unreachable proof = prove_unreachable(geo_, j.target_, j.goal_.translation);
+      if (proof == Unreachable::kUnproven ||
+          (r.status == IkStatus::kOutOfReach && proof != Unreachable::kPosition)) {
+        r.status = IkStatus::kNotFound;
+      }
+    }
     j.stage_ = Stage::kDone;
   }
 

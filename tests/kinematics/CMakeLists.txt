@@ -7,6 +7,7 @@ set(_kinematics_tests
   dls_refine_test.cpp
   tiago_ik_test.cpp
   tiago_ik_slices_test.cpp
+  tiago_ik_hard_test.cpp
   published_fk_test.cpp
   ik_input_test.cpp
   subproblem_forms_test.cpp)
