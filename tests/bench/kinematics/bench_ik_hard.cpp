@@ -1,4 +1,4 @@
-// BM_IkHard/<profile>/<family>[/float]: today's solvers (right arm) on the target families of
+// BM_IkHard/<profile>/<family>[/float]: today's solvers (right arm; tiago_left: TIAGo's left) on the target families of
 // tests/kinematics/hard_targets.hpp (boundary, singular, limits, interior), every target the
 // FK pose of an in-limit configuration, so reachable by construction. Cold: seed = mid-range
 // joints, as BM_Ik/*/cold. One pass over the family per run (Iterations(1)), each solve timed.
@@ -141,7 +141,7 @@ template <class S>
 void solve_with(const char* profile, benchmark::State& state, const robots::ArmSpec& arm,
                 const ht::TargetFamily& family, bool warm) {
   const std::string p(profile);
-  if (p == "tiago") {
+  if (p == "tiago" || p == "tiago_left") {
     run<S, kinematics::TiagoArmIk<S>>(state, arm, family, warm);
   } else if (p == "srs") {
     run<S, kinematics::SrsArmIk<S>>(state, arm, family, warm);
@@ -178,9 +178,10 @@ void register_profile(const Profile& profile, const char* suffix) {
 }
 
 const bool kRegistered = [] {
-  const std::array<Profile, 3> profiles{{{"tiago", &robots::kTiagoSpec.arms[robots::kRight]},
+  const std::array<Profile, 4> profiles{{{"tiago", &robots::kTiagoSpec.arms[robots::kRight]},
                                          {"srs", &robots::kSrsSpec.arms[robots::kRight]},
-                                         {"g1", &robots::kG1Spec.arms[robots::kRight]}}};
+                                         {"g1", &robots::kG1Spec.arms[robots::kRight]},
+                                         {"tiago_left", &robots::kTiagoSpec.arms[robots::kLeft]}}};
   for (const Profile& p : profiles) {
     register_profile<double>(p, "");
   }
