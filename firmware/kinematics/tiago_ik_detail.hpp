@@ -148,8 +148,8 @@ struct Candidate {
   S reach = S(0);   ///< min of the elbow and shoulder reach measures; < 0 out of reach
   std::uint8_t branch = 0;
   bool complete = true;  ///< false: q holds only q1; margin and reach bound the true ones
-  /// |h5 x R567 h7|^2: the squared sine of the wrist's distance from its singularity (q6 = 0), 1 when
-  /// not evaluated.
+  /// |h5 x R567 h7|^2: the squared sine of the wrist's distance from its singularity (q6 = 0), 1
+  /// when not evaluated.
   S wrist_sin2 = S(1);
   /// The figure every search step maximises: feasible exactly when >= 0.
   S score() const noexcept { return math::min(margin, reach); }
@@ -532,7 +532,7 @@ template <class S>
 template <class S>
 struct ElbowReach {
   bool reachable;
-  S best_q1;  ///< unreachable: the q1 that misses least
+  S best_q1;       ///< unreachable: the q1 that misses least
   S a, r, theta0;  ///< |w' - s|^2 = a - 2 r cos(q1 - theta0) [m^2]
 };
 
@@ -544,7 +544,8 @@ ElbowReach<S> band_reach(const Geometry<S>& g, const V3<S>& point, S band_lo, S 
 /// missed for every q1 the target is out of reach whatever the other joints do. Out of line
 /// for the same reason as solve_nearest.
 template <class S>
-[[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g, const V3<S>& wrist_target) noexcept {
+[[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
+                                            const V3<S>& wrist_target) noexcept {
   return band_reach(g, wrist_target, S(2) * (g.elbow.k0 - g.elbow.form.rho),
                     S(2) * (g.elbow.k0 + g.elbow.form.rho));
 }
@@ -623,7 +624,7 @@ Unreachable prove_unreachable(const Geometry<S>& g, const WristTarget<S>& t,
   const S lo = math::max(S(0), S(math::sqrt(g.elbow_d2_lo) - tool));
   const S hi = math::sqrt(g.elbow_d2_hi) + tool;
   return band_reach(g, position, lo * lo, hi * hi).reachable ? Unreachable::kPose
-                                                            : Unreachable::kPosition;
+                                                             : Unreachable::kPosition;
 }
 
 }  // namespace teleop::kinematics::tiago_ik_detail

@@ -50,17 +50,17 @@ class TiagoIkJob {
   using Row = std::array<S, tiago_ik_detail::kBranches>;
 
   enum class Stage : std::uint8_t {
-    kIdle,     ///< nothing to do
-    kWarm,     ///< stage 1
-    kBestAt,   ///< the best candidate at the elbow's best q1 (target out of the elbow's reach)
-    kLocal,    ///< stage 2
-    kScan,     ///< stage 3
-    kRank,     ///< stage 4: the grid walked for local maxima of the score
-    kGolden,   ///< stage 4: golden-section refinement of the best maxima
+    kIdle,      ///< nothing to do
+    kWarm,      ///< stage 1
+    kBestAt,    ///< the best candidate at the elbow's best q1 (target out of the elbow's reach)
+    kLocal,     ///< stage 2
+    kScan,      ///< stage 3
+    kRank,      ///< stage 4: the grid walked for local maxima of the score
+    kGolden,    ///< stage 4: golden-section refinement of the best maxima
     kSingular,  ///< stage 3b: q1 moved onto the wrist singularity (tiago_ik_singular.hpp)
     kPolish,    ///< stage 3b: DLS polish of its split answer
-    kNearest,  ///< stage 5: DLS iterations
-    kDone,     ///< result_ holds the answer
+    kNearest,   ///< stage 5: DLS iterations
+    kDone,      ///< result_ holds the answer
   };
 
   /// The best few (score, q1, branch) local maxima, sorted by score, for stage 4.
@@ -129,7 +129,7 @@ class TiagoIkJob {
   Ranked ranked_{};
   std::array<Row, 2> window_{};  ///< rank: scores of samples k - 2 and k - 1
   std::array<bool, tiago_ik_detail::kBranches> window_partial_{};  ///< of sample k - 1
-  std::size_t refine_ = 0;       ///< golden: the ranked pair being refined
+  std::size_t refine_ = 0;  ///< golden: the ranked pair being refined
   std::size_t refine_count_ = 0;
   Golden golden_{};
   tiago_ik_detail::ElbowReach<S> elbow_{};  ///< warm: the elbow's reach over q1
@@ -138,7 +138,7 @@ class TiagoIkJob {
   /// joints 1-4 and 6 feasible, for the singular stage: its squared sine (1: none) and q1.
   std::array<S, 4> sing_sin2_{};
   std::array<S, 4> sing_q1_{};
-  int sing_tried_ = 0;  ///< singular: candidates refined so far
+  int sing_tried_ = 0;          ///< singular: candidates refined so far
   bool polish_refine_ = false;  ///< the polish came from stage 4 (else from the singular stage)
   Joints dls_q_{};
   int dls_iteration_ = 0;

@@ -58,7 +58,6 @@ S grid_q1(const Q1Grid<S>& q, int k, int n) noexcept {
   return math::min(q.hi[i], S(q.lo[i] + (p - q.off[i]) * q.scale[i]));
 }
 
-
 /// The bracket of one grid spacing either side of q1, inside q1's interval.
 template <class S>
 void grid_bracket(const Q1Grid<S>& q, S q1, S& a, S& b) noexcept {

@@ -60,8 +60,9 @@ class Search {
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
     golden_ratio_ = math::from_double<S>(0.61803398874989485);
-    pull_tolerance_ = local_step_ / math::from_double<S>(static_cast<double>(
-                                        1 << math::clamp(config_.bisection_steps, 0, 30)));
+    pull_tolerance_ =
+        local_step_ /
+        math::from_double<S>(static_cast<double>(1 << math::clamp(config_.bisection_steps, 0, 30)));
     tenth_ = math::from_double<S>(0.1);
     pull_window_ = math::max(pull_tolerance_, S(band_ / S(8)));
     pull_aim_ = pull_window_ / S(2);

@@ -62,8 +62,7 @@ Tally solve_family(std::size_t arm, const ht::TargetFamily& family) {
     ++t.targets;
     t.solved += pe <= 1e-5 && oe <= 1e-5 && in_limits ? 1 : 0;
     t.unreachable +=
-        r.status == IkStatus::kOutOfReach || r.status == IkStatus::kOrientationUnreachable ? 1
-                                                                                           : 0;
+        r.status == IkStatus::kOutOfReach || r.status == IkStatus::kOrientationUnreachable ? 1 : 0;
     t.outside += in_limits ? 0 : 1;
   }
   return t;
@@ -77,8 +76,8 @@ void expect_bar(double bar, const char* scalar) {
       const Tally t = solve_family<S>(arm, ht::make_family(chain, f));
       const double rate = static_cast<double>(t.solved) / static_cast<double>(t.targets);
       std::printf("[ tiago %s %s %-8s ] %d / %d solved (%.4f), %d claimed unreachable\n",
-                  arm == kLeft ? "left " : "right", scalar, ht::family_name(f), t.solved,
-                  t.targets, rate, t.unreachable);
+                  arm == kLeft ? "left " : "right", scalar, ht::family_name(f), t.solved, t.targets,
+                  rate, t.unreachable);
       SCOPED_TRACE(testing::Message() << (arm == kLeft ? "left" : "right") << " arm, "
                                       << ht::family_name(f) << ", " << scalar);
       EXPECT_GE(rate, bar);

@@ -1,8 +1,8 @@
-// BM_IkHard/<profile>/<family>[/float]: today's solvers (right arm; tiago_left: TIAGo's left) on the target families of
-// tests/kinematics/hard_targets.hpp (boundary, singular, limits, interior), every target the
-// FK pose of an in-limit configuration, so reachable by construction. Cold: seed = mid-range
-// joints, as BM_Ik/*/cold. One pass over the family per run (Iterations(1)), each solve timed.
-// BM_IkWarmPath/<profile>[/float]: a hand at 1 m/s sampled at 500 Hz (2 mm tool steps along
+// BM_IkHard/<profile>/<family>[/float]: today's solvers (right arm; tiago_left: TIAGo's left) on
+// the target families of tests/kinematics/hard_targets.hpp (boundary, singular, limits, interior),
+// every target the FK pose of an in-limit configuration, so reachable by construction. Cold: seed =
+// mid-range joints, as BM_Ik/*/cold. One pass over the family per run (Iterations(1)), each solve
+// timed. BM_IkWarmPath/<profile>[/float]: a hand at 1 m/s sampled at 500 Hz (2 mm tool steps along
 // a smooth path), seed = the previous answer.
 // Counters: solve_rate (position and orientation error both <= 1e-5 on the exact chain in
 // double, joints inside the solver's own soft limits: a float answer at a limit is the
