@@ -4,16 +4,20 @@
 // resolved by a bounded, deterministic 1-D search over q1 that starts at the previous q1:
 //   1. warm: the branch q_prev is on, at q1 = q_prev[0] (one branch's work);
 //   2. local: that branch at q1 = q_prev[0] +- k * 0.015 rad, k = 1..8; the first feasible
-//      step is bisected back toward q_prev[0] (q1 moves no more than it must);
-//   3. scan: 129 q1 samples over the whole range in coarse-to-fine (bit-reversed) order, all
-//      8 branches each (a subtree is cut as soon as its elbow or shoulder fails); cold: the
-//      nearest feasible branch of the first sample that has one; warm: the feasible answer
-//      nearest q_prev over all samples;
-//   4. refine (tiago_ik_refine.hpp): when no sample is feasible, golden-section maximisation
-//      of the score of the best local maxima (per branch, along the grid) finds windows
-//      narrower than a step;
+//      step is pulled back toward q_prev[0] by false position (q1 moves no more than it must);
+//   3. scan: 129 q1 samples over the q1 the elbow reaches (tiago_ik_q1_grid.hpp) in
+//      coarse-to-fine (bit-reversed) order, then a few special q1 (interval ends, q4 at a
+//      limit), all 8 branches each (a subtree is cut as soon as its elbow or shoulder
+//      fails); cold: the nearest feasible branch of the first sample that has one; warm: the
+//      feasible answer nearest q_prev over all samples;
+//   3b. singular (tiago_ik_singular.hpp): q1 moved onto the wrist singularity of the arm
+//      branches that came nearest it, q5 / q7 split inside the limits, the answer polished;
+//   4. refine (tiago_ik_refine.hpp): when nothing is feasible yet, golden-section maximisation
+//      of the score of the best ranked (sample, branch) pairs finds windows narrower than a
+//      step;
 //   5. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
-//      best candidate (kOutOfReach or kOrientationUnreachable).
+//      best candidate. An unsolved answer is kOutOfReach / kOrientationUnreachable only when
+//      the closed form proves it (prove_unreachable), else kNotFound.
 // Every loop has a compile-time or configured bound; there is no randomness. Each stage is
 // cut into small steps that read and write only a caller-owned TiagoIkJob (tiago_ik_job.hpp),
 // so that a solve can stop after any step and continue on a later call with the same bits.
