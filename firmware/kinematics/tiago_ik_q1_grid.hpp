@@ -40,7 +40,7 @@ void full_q1_grid(const Geometry<S>& g, int n, Q1Grid<S>& out) noexcept {
   out.hi[0] = g.hi[0];
   out.off[0] = S(0);
   out.scale[0] = S(1);
-  out.step = (g.hi[0] - g.lo[0]) / math::from_double<S>(n);
+  out.step = (g.hi[0] - g.lo[0]) / S(n);
   out.extra_count = 0;
 }
 
@@ -125,7 +125,7 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
   // An arc that misses q1's range by less than `pad` still counts, as the limit it almost
   // touches: an arc that ends on a limit of q1 (a pose built there) must not be lost to
   // rounding.
-  const S pad = math::max(S(g.slack * S(10)), math::from_double<S>(1e-12));
+  const S pad = g.slack * S(10);
   for (std::size_t a = 0; a < arcs; ++a) {
     // Shift the arc by whole turns to its first copy that ends above lo, then take every
     // copy that starts below hi (q1's range is under a turn: at most two).
@@ -181,7 +181,7 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
     total += q.hi[i] - q.lo[i];
   }
   // Each interval at least one spacing long on the virtual line, so it gets a sample.
-  const S min_len = math::max(S(total / math::from_double<S>(n)), math::from_double<S>(1e-3));
+  const S min_len = math::max(S(total / S(n)), S(S(1) / S(1024)));
   S v = S(0);
   for (std::size_t i = 0; i < q.count; ++i) {
     const S len = q.hi[i] - q.lo[i];
@@ -190,7 +190,7 @@ void elbow_q1_grid(const Geometry<S>& g, const ElbowReach<S>& e, int n, Q1Grid<S
     q.scale[i] = len < vl ? len / vl : S(1);
     v += vl;
   }
-  q.step = v / math::from_double<S>(n);
+  q.step = v / S(n);
   out = q;
 }
 

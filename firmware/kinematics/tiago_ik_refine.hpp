@@ -90,7 +90,8 @@ struct Refine {
     }
     // Nearly feasible (a window of a point, where two limits cross): polished by DLS
     // (Singular::polish_step), which comes back to next_pair when it does not converge.
-    if (s.config_.polish_iterations > 0 && g.best.complete && g.best.score() > -s.polish_window_) {
+    if (Search<S>::kFullSearch && s.config_.polish_iterations > 0 && g.best.complete &&
+        g.best.score() > -s.polish_window_) {
       s.start_point(j, g.best);
       j.dls_iteration_ = 0;
       j.polish_refine_ = true;
@@ -103,8 +104,10 @@ struct Refine {
   /// The refined pair's branch at q1: with rank_all, the better of its two wrist solutions
   /// (a pair cut before its wrist was ranked for its elbow and shoulder only).
   static Candidate<S> evaluate(const Search<S>& s, const Job& j, S q1) noexcept {
-    if (s.config_.rank_all) {
-      return solve_best_wrist(s.geo_, j.target_, q1, j.golden_.branch, j.seed_);
+    if constexpr (Search<S>::kFullSearch) {
+      if (s.config_.rank_all) {
+        return solve_best_wrist(s.geo_, j.target_, q1, j.golden_.branch, j.seed_);
+      }
     }
     return solve_branch(s.geo_, j.target_, q1, j.golden_.branch, j.seed_);
   }

@@ -124,9 +124,15 @@ class Search {
       case Stage::kGolden:
         return Refine<S>::golden_step(*this, j);
       case Stage::kSingular:
-        return Singular<S>::step(*this, j);
+        if constexpr (kFullSearch) {
+          return Singular<S>::step(*this, j);
+        }
+        break;
       case Stage::kPolish:
-        return Singular<S>::polish_step(*this, j);
+        if constexpr (kFullSearch) {
+          return Singular<S>::polish_step(*this, j);
+        }
+        break;
       case Stage::kNearest:
         return nearest_step(j);
       case Stage::kIdle:
@@ -142,6 +148,11 @@ class Search {
   friend struct Singular<S>;
 
   static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the grid indices hold
+  /// float and double: the elbow intervals, stage 3b, the polishes and the full ranking are
+  /// compiled in (their configuration turns them on). Fixed point (the microcontroller)
+  /// leaves them out: they would cost about 17 KB of the M3's flash, for a search its work
+  /// budget cuts short anyway.
+  static constexpr bool kFullSearch = !math::ScalarTraits<S>::kIsFixedPoint;
 
   /// q1 at grid index k of 0..scan_intervals (of the job's grid, tiago_ik_q1_grid.hpp).
   S grid_q1(const Job& j, int k) const noexcept {
@@ -266,10 +277,11 @@ class Search {
     j.best_d_ = S(0);
     j.sample_.all = {};
     j.stage_ = Stage::kScan;
-    if (config_.elbow_intervals) {
-      elbow_q1_grid(geo_, j.elbow_, config_.scan_intervals, j.grid_);
-    } else {
-      full_q1_grid(geo_, config_.scan_intervals, j.grid_);
+    full_q1_grid(geo_, config_.scan_intervals, j.grid_);
+    if constexpr (kFullSearch) {
+      if (config_.elbow_intervals) {
+        elbow_q1_grid(geo_, j.elbow_, config_.scan_intervals, j.grid_);
+      }
     }
     j.k_ = -1;  // q_prev[0], then the grid (k = 0..n), then its extra points
     Singular<S>::reset(*this, j);
@@ -302,7 +314,7 @@ class Search {
           j.best_d_ = d;
           j.have_ = true;
         }
-      } else if (config_.singular_candidates > 0) {
+      } else if (kFullSearch && config_.singular_candidates > 0) {
         Singular<S>::track(*this, j, c);
       }
     }
@@ -318,7 +330,11 @@ class Search {
       return finish(j, j.found_.q);
     }
     // Stage 3b (tiago_ik_singular.hpp), then stage 4 (tiago_ik_refine.hpp).
-    Singular<S>::next(*this, j);
+    if constexpr (kFullSearch) {
+      Singular<S>::next(*this, j);
+    } else {
+      Refine<S>::begin(*this, j);
+    }
   }
 
   /// 5. Nothing exact inside the limits: a fixed number of DLS iterations (joint limits

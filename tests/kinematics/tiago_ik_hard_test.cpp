@@ -28,10 +28,10 @@ using robots::kLeft;
 using robots::kRight;
 using robots::kTiagoSpec;
 
-/// Every how many targets of a family are solved: 4 by default, 1 at scale >= 4.
+/// Every how many targets of a family are solved: 4 (a quarter: the rate bars need a few
+/// hundred targets a family to mean anything), 1 at TELEOP_TEST_SCALE >= 4.
 std::size_t stride() {
-  const double s = test_support::test_scale();
-  return static_cast<std::size_t>(std::max(1.0, std::round(4.0 / s)));
+  return test_support::test_scale() >= 4.0 ? 1U : 4U;
 }
 
 struct Tally {
