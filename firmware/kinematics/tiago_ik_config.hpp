@@ -27,6 +27,30 @@ struct TiagoIkConfig {
   /// what it has (the nearest feasible answer so far, else stage 5 from the best candidate).
   /// The default never binds (the worst case is about 2,500); see default_tiago_ik_config.
   int max_evaluations = 4096;
+  /// A joint this far outside its soft limit, or an elbow this far past its reach, counts
+  /// as on it (and is clamped there), as a fraction of the kSolved tolerance: the closed
+  /// form recovers a configuration on a limit or at full stretch with rounding of either
+  /// sign, and without the slack such targets (a pose built at a limit) have no feasible q1.
+  double slack_fraction = 0.1;
+  /// The singular stage (tiago_ik_singular.hpp), when the scan found nothing feasible: for
+  /// this many arm branches (of 4) whose grid samples came nearest the wrist singularity
+  /// (sine below singular_sin) with joints 1-4 and 6 feasible, q1 is moved onto the
+  /// singularity (golden section on its squared sine, singular_steps steps), q5 / q7 split
+  /// inside the limits, and the answer polished by polish_iterations DLS iterations.
+  int singular_candidates = 4;
+  int singular_steps = 40;
+  double singular_sin = 0.5;
+  int polish_iterations = 6;
+  /// Stage 4: a refined pair whose best score is above -polish_window_rad (nearly feasible)
+  /// is polished the same way.
+  double polish_window_rad = 0.01;
+  /// The scan's samples only where the elbow reaches (tiago_ik_q1_grid.hpp), not over q1's
+  /// whole range.
+  bool elbow_intervals = true;
+  /// Stage 4 ranks every (sample, branch) pair by score, not only the grid's local maxima:
+  /// a window of a point (two limits crossing) between samples is a local maximum of the
+  /// score only at its own scale.
+  bool rank_all = true;
 };
 
 /// The configuration TiagoArmIk<S> uses by default. In fixed point (the microcontroller
@@ -45,6 +69,14 @@ constexpr TiagoIkConfig default_tiago_ik_config() noexcept {
     c.golden_candidates = 4;
     c.golden_steps = 10;
     c.dls_iterations = 8;
+    c.slack_fraction = 0.0;
+    c.singular_candidates = 0;
+    c.polish_iterations = 0;
+    c.elbow_intervals = false;
+    c.rank_all = false;
+  } else if constexpr (sizeof(S) < sizeof(double)) {
+    // float: 2e-6 rad, above its rounding, well below the 1e-5 a caller may ask of it.
+    c.slack_fraction = 0.02;
   }
   return c;
 }

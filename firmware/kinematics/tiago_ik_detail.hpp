@@ -39,12 +39,35 @@ struct Geometry {
   /// The elbow's circle-sphere equation |rot(h4, q4) pe - qe| = d, with pe = w - p4 and
   /// qe = s - p4, as rho cos(q4 - phi) = k0 - d^2 / 2 [m^2].
   CircleSphereForm<S> elbow;
+  /// The band of |w' - s|^2 the elbow spans with q4 inside its soft limits [m^2].
+  S elbow_d2_lo, elbow_d2_hi;
+  S elbow_d2_at_lo4, elbow_d2_at_hi4;  ///< |w' - s|^2 with q4 at each soft limit [m^2]
   // Two-circle constants of the shoulder (h2, h3) and the wrist (h5, h6).
   S c23, c56;  ///< h2.h3, h5.h6
   V3<S> n23, n56;
   std::array<S, 7> lo{}, hi{};  ///< soft limits [rad]
   S degenerate;                 ///< |k x p| / |p| below this: the angle is free
+  /// A joint up to this far outside its limit [rad], or an elbow reach measure down to
+  /// -slack, counts as on the limit / at full stretch (TiagoIkConfig::slack_fraction).
+  S slack{};
+  S shoulder_slack{};  ///< the same for the shoulder's reach (gamma^2 / r^2: slack squared)
+  /// h5 . h7 at q = 0 as +-1 when the axes of joints 5 and 7 are parallel there (q6 = 0 is
+  /// the wrist singularity: R5 R6 R7 = rot(h5, q5 + wrist_sign q7)); 0 when they are not.
+  S wrist_sign{};
 };
+
+/// x, or 0 when it is negative by no more than `slack` (rounding of a value that is 0).
+template <class S>
+S relaxed(S x, S slack) noexcept {
+  return x < S(0) && !(x < -slack) ? S(0) : x;
+}
+
+/// The reach of a candidate: the smaller of its elbow's and its shoulder's, each relaxed by
+/// its slack.
+template <class S>
+S combined_reach(const Geometry<S>& g, S elbow, S shoulder) noexcept {
+  return math::min(relaxed(elbow, g.slack), relaxed(shoulder, g.shoulder_slack));
+}
 
 /// Midpoint of the common normal of two lines p_a + s h_a and p_b + t h_b (unit h).
 template <class S>
@@ -83,12 +106,35 @@ Geometry<S> make_geometry(const ChainKinematics<S, 7>& chain) noexcept {
   g.v7 = v / math::norm(v);
 
   g.elbow = sp3_form(V3<S>(g.wrist - g.p[3]), V3<S>(g.shoulder - g.p[3]), g.h[3]);
+  {
+    // d^2 = 2 k0 - 2 rho cos(q4 - phi): its extremes over q4's limits (the ends, and phi or
+    // phi + pi inside them).
+    const S two_pi = S(2) * math::pi<S>();
+    const S phi = g.elbow.form.phi;
+    const S lo4 = chain.lower(3);
+    const S hi4 = chain.upper(3);
+    g.elbow_d2_at_lo4 = S(2) * (g.elbow.k0 - g.elbow.form.rho * math::cos(lo4 - phi));
+    g.elbow_d2_at_hi4 = S(2) * (g.elbow.k0 - g.elbow.form.rho * math::cos(hi4 - phi));
+    S c_max = math::max(math::cos(lo4 - phi), math::cos(hi4 - phi));
+    S c_min = math::min(math::cos(lo4 - phi), math::cos(hi4 - phi));
+    if (!(phi + two_pi * math::floor((hi4 - phi) / two_pi) < lo4)) {
+      c_max = S(1);
+    }
+    if (!(phi + math::pi<S>() + two_pi * math::floor((hi4 - phi - math::pi<S>()) / two_pi) < lo4)) {
+      c_min = S(-1);
+    }
+    g.elbow_d2_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho * c_max);
+    g.elbow_d2_hi = S(2) * (g.elbow.k0 - g.elbow.form.rho * c_min);
+  }
 
   g.c23 = g.h[1].dot(g.h[2]);
   g.n23 = g.h[1].cross(g.h[2]);
   g.c56 = g.h[4].dot(g.h[5]);
   g.n56 = g.h[4].cross(g.h[5]);
   g.degenerate = math::from_double<S>(100.0 * math::ScalarTraits<S>::kEpsilon);
+  const S c57 = g.h[4].dot(g.h[6]);
+  const S aligned = math::from_double<S>(0.999999);
+  g.wrist_sign = c57 > aligned ? S(1) : (c57 < -aligned ? S(-1) : S(0));
   return g;
 }
 
@@ -102,6 +148,9 @@ struct Candidate {
   S reach = S(0);   ///< min of the elbow and shoulder reach measures; < 0 out of reach
   std::uint8_t branch = 0;
   bool complete = true;  ///< false: q holds only q1; margin and reach bound the true ones
+  /// |h5 x R567 h7|^2: the squared sine of the wrist's distance from its singularity (q6 = 0), 1
+  /// when not evaluated.
+  S wrist_sin2 = S(1);
   /// The figure every search step maximises: feasible exactly when >= 0.
   S score() const noexcept { return math::min(margin, reach); }
   bool feasible() const noexcept { return complete && !(margin < S(0)) && !(reach < S(0)); }
@@ -183,34 +232,91 @@ ShoulderStage<S> shoulder_stage(const Geometry<S>& g, const ElbowStage<S>& e, S 
 template <class S>
 struct WristStage {
   std::array<S, 2> q5, q6, q7;
+  S sin2;  ///< |h5 x R567 h7|^2, Candidate::wrist_sin2
 };
 
+/// At the wrist singularity only sigma = q5 + wrist_sign q7 is fixed (mod 2 pi): replaces
+/// (q5, q7) by the split of their sigma inside both joints' soft limits nearest `ref` in
+/// (q5, q7), or, when no split fits the limits, by the split nearest `ref`.
+template <class S>
+void split_wrist(const Geometry<S>& g, const Joints<S>& ref, S& q5, S& q7) noexcept {
+  const S sg = g.wrist_sign;
+  const S r = ref[4] + sg * ref[6];
+  const S sigma = r + math::wrap_angle(S(q5 + sg * q7 - r));
+  const S two_pi = S(2) * math::pi<S>();
+  bool found = false;
+  S best_d = S(0);
+  S best5 = ref[4] + (sigma - r) / S(2);
+  for (int m = -1; m <= 1; ++m) {
+    const S sm = sigma + two_pi * S(m);
+    // q7 = sg (sm - q5) inside [lo7, hi7] bounds q5 to sm - sg [lo7, hi7].
+    const S a = sm - sg * g.lo[6];
+    const S b = sm - sg * g.hi[6];
+    const S lo = math::max(g.lo[4], math::min(a, b));
+    const S hi = math::min(g.hi[4], math::max(a, b));
+    if (hi < lo) {
+      continue;
+    }
+    // The distance to ref along the line q5 + sg q7 = sm is least half way.
+    const S x = math::clamp(S(ref[4] + (sm - r) / S(2)), lo, hi);
+    const S d = math::square(x - ref[4]) + math::square(sg * (sm - x) - ref[6]);
+    if (!found || d < best_d) {
+      found = true;
+      best_d = d;
+      best5 = x;
+      q7 = sg * (sm - x);
+    }
+  }
+  if (!found) {
+    q7 = sg * (sigma - best5);
+  }
+  q5 = best5;
+}
+
 /// The wrist (q5, q6, q7) for the rotation R567 the first four joints leave: two solutions
-/// (`only` < 2: just that one).
+/// (`only` < 2: just that one). At the singularity (R567 h7 on h5, within `split_below`
+/// as a sine; by default the subproblems' degeneracy) q5 and q7 are split by split_wrist.
 template <class S>
 WristStage<S> wrist_stage(const Geometry<S>& g, const M3<S>& r567, const Joints<S>& ref,
-                          std::size_t only = 2) noexcept {
+                          std::size_t only = 2, S split_below = S(-1)) noexcept {
   const V3<S> p1 = r567 * g.h[6];  // rot(h5, -q5) p1 = rot(h6, q6) h7
   const ReachPoints<S> c = sp2_circle_points(p1, g.h[6], g.h[4], g.h[5], g.c56, g.n56);
   WristStage<S> w{};
+  const S sin2 = p1.cross(g.h[4]).squaredNorm();
+  w.sin2 = sin2;
+  const S below = split_below < S(0) ? g.degenerate : split_below;
+  const bool split = g.wrist_sign != S(0) && !(sin2 > below * below * p1.squaredNorm());
+  // On the singularity itself the circles of subproblem 2 touch, and the root of their
+  // rounded gamma^2 would put q6 a square root of the rounding (1e-8) off it: q6 is the
+  // aligned angle exactly (0, or pi when R567 h7 is on -h5), so that q7 takes the exact rest.
+  const bool aligned = split && split_below < S(0);
+  const S q6_aligned = p1.dot(g.h[4]) * g.wrist_sign > S(0) ? S(0) : math::pi<S>();
   const V3<S> target7 = r567 * g.v7;
   for (std::size_t i = only < 2 ? only : 0; i < (only < 2 ? only + 1 : 2); ++i) {
     w.q5[i] = -sp1_circle_angle(p1, c.x[i], g.h[4], -ref[4], g.degenerate);
-    w.q6[i] = sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
+    w.q6[i] = aligned ? q6_aligned : sp1_circle_angle(g.h[6], c.x[i], g.h[5], ref[5], g.degenerate);
     const M3<S> r56 = math::rotate_columns(
         math::rotate_columns(M3<S>(M3<S>::Identity()), g.h[4], w.q5[i]), g.h[5], w.q6[i]);
     w.q7[i] =
         sp1_circle_angle(g.v7, V3<S>(r56.transpose() * target7), g.h[6], ref[6], g.degenerate);
+    if (split) {
+      split_wrist(g, ref, w.q5[i], w.q7[i]);
+    }
   }
   return w;
 }
 
-/// Wraps every joint into its limits and fills margin and reach.
+/// Wraps every joint into its limits (one within the slack outside is put on its limit)
+/// and fills margin and reach.
 template <class S>
 void finish(const Geometry<S>& g, Candidate<S>& c, S reach) noexcept {
   S margin = S(0);
   for (std::size_t i = 0; i < 7; ++i) {
     c.q[i] = fit_to_limits(c.q[i], g.lo[i], g.hi[i], margin);
+    if (margin < S(0) && !(margin < -g.slack)) {
+      c.q[i] = math::clamp(c.q[i], g.lo[i], g.hi[i]);
+      margin = S(0);
+    }
     c.margin = i == 0 ? margin : math::min(c.margin, margin);
   }
   c.reach = reach;
@@ -264,10 +370,11 @@ M3<S> upper_arm_rotation(const Geometry<S>& g, const M3<S>& r1, S q2, S q3, S q4
 template <class S>
 Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowStage<S>& e,
                       std::size_t ie, const ShoulderStage<S>& sh, std::size_t is,
-                      const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw) noexcept {
+                      const Joints<S>& ref, std::size_t* iw_nearest, std::size_t iw,
+                      S split_below = S(-1)) noexcept {
   const M3<S> r4 = upper_arm_rotation(g, e.r1, sh.q2[is], sh.q3[is], e.q4[ie]);
-  const WristStage<S> w =
-      wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref, iw_nearest != nullptr ? 2 : iw);
+  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref,
+                                      iw_nearest != nullptr ? 2 : iw, split_below);
   if (iw_nearest != nullptr) {
     // Greedy: the wrist solution nearest the reference (each wraps into its limits first).
     S best = S(0);
@@ -286,7 +393,8 @@ Candidate<S> assemble(const Geometry<S>& g, const WristTarget<S>& t, S q1, const
   Candidate<S> c;
   c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
   c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
-  finish(g, c, math::min(e.reach, sh.reach));
+  c.wrist_sin2 = w.sin2;
+  finish(g, c, combined_reach(g, e.reach, sh.reach));
   return c;
 }
 
@@ -296,7 +404,7 @@ template <class S>
 bool elbow_cut(const Geometry<S>& g, const ElbowStage<S>& e, std::size_t ie) noexcept {
   S m4 = S(0);
   fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
-  return e.reach < S(0) || m4 < S(0);
+  return relaxed(e.reach, g.slack) < S(0) || relaxed(m4, g.slack) < S(0);
 }
 
 /// The 4 branches of elbow solution `ie` at q1 (out[b] for b = ie, ie + 2, ie + 4, ie + 6),
@@ -320,19 +428,20 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
   };
   S m4 = S(0);
   const S q4 = fit_to_limits(e.q4[ie], g.lo[3], g.hi[3], m4);
-  if (e.reach < S(0) || m4 < S(0)) {
+  m4 = relaxed(m4, g.slack);
+  if (relaxed(e.reach, g.slack) < S(0) || m4 < S(0)) {
     partial(ie, 2, m4, e.reach);
     return 0;
   }
   int complete = 0;
   const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref);
-  const S reach = math::min(e.reach, sh.reach);
+  const S reach = combined_reach(g, e.reach, sh.reach);
   for (std::size_t is = 0; is < 2; ++is) {
     S m2 = S(0);
     S m3 = S(0);
     const S q2 = fit_to_limits(sh.q2[is], g.lo[1], g.hi[1], m2);
     const S q3 = fit_to_limits(sh.q3[is], g.lo[2], g.hi[2], m3);
-    const S m = math::min(m4, math::min(m2, m3));
+    const S m = math::min(m4, math::min(relaxed(m2, g.slack), relaxed(m3, g.slack)));
     if (reach < S(0) || m < S(0)) {
       partial(ie | (is << 1U), 4, m, reach);
       continue;
@@ -344,6 +453,7 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
       c.q = {q1, q2, q3, q4, w.q5[iw], w.q6[iw], w.q7[iw]};
       c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
       c.complete = true;
+      c.wrist_sin2 = w.sin2;
       finish(g, c, reach);
       ++complete;
     }
@@ -352,15 +462,42 @@ int solve_half(const Geometry<S>& g, const WristTarget<S>& t, S q1, const ElbowS
 }
 
 /// One branch at q1: what the 1-D searches evaluate.
+/// `split_below` >= 0: the wrist is split (split_wrist) when within that sine of its
+/// singularity, not only at it (the singular stage's near-singular answer).
 template <class S>
 Candidate<S> solve_branch(const Geometry<S>& g, const WristTarget<S>& t, S q1, std::uint8_t branch,
-                          const Joints<S>& ref) noexcept {
+                          const Joints<S>& ref, S split_below = S(-1)) noexcept {
   const std::size_t ie = branch & 1U;
   const std::size_t is = (branch >> 1U) & 1U;
   const std::size_t iw = (branch >> 2U) & 1U;
   const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
   const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref, is);
-  return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw);
+  return assemble(g, t, q1, e, ie, sh, is, ref, nullptr, iw, split_below);
+}
+
+/// Both wrist solutions of one arm branch (elbow and shoulder bits of `branch`) at q1: the
+/// one of better score (the refinement of a pair whose wrist was never evaluated).
+template <class S>
+Candidate<S> solve_best_wrist(const Geometry<S>& g, const WristTarget<S>& t, S q1,
+                              std::uint8_t branch, const Joints<S>& ref) noexcept {
+  const std::size_t ie = branch & 1U;
+  const std::size_t is = (branch >> 1U) & 1U;
+  const ElbowStage<S> e = elbow_stage(g, t.wrist, q1);
+  const ShoulderStage<S> sh = shoulder_stage(g, e, e.q4[ie], ref, is);
+  const M3<S> r4 = upper_arm_rotation(g, e.r1, sh.q2[is], sh.q3[is], e.q4[ie]);
+  const WristStage<S> w = wrist_stage(g, M3<S>(r4.transpose() * t.rotation), ref);
+  Candidate<S> best;
+  for (std::size_t iw = 0; iw < 2; ++iw) {
+    Candidate<S> c;
+    c.q = {q1, sh.q2[is], sh.q3[is], e.q4[ie], w.q5[iw], w.q6[iw], w.q7[iw]};
+    c.branch = static_cast<std::uint8_t>(ie | (is << 1U) | (iw << 2U));
+    c.wrist_sin2 = w.sin2;
+    finish(g, c, combined_reach(g, e.reach, sh.reach));
+    if (iw == 0 || c.score() > best.score()) {
+      best = c;
+    }
+  }
+  return best;
 }
 
 /// The branch nearest `ref`, chosen stage by stage (elbow, then shoulder, then wrist): one
@@ -395,8 +532,12 @@ template <class S>
 template <class S>
 struct ElbowReach {
   bool reachable;
-  S best_q1;  ///< unreachable: the q1 that misses least
+  S best_q1;       ///< unreachable: the q1 that misses least
+  S a, r, theta0;  ///< |w' - s|^2 = a - 2 r cos(q1 - theta0) [m^2]
 };
+
+template <class S>
+ElbowReach<S> band_reach(const Geometry<S>& g, const V3<S>& point, S band_lo, S band_hi) noexcept;
 
 /// Where the elbow can reach over q1's range: |w' - s|^2 = A - 2 R cos(q1 - theta0) in
 /// closed form, against the elbow's band [2 (k4 - rho), 2 (k4 + rho)]. When the band is
@@ -405,7 +546,16 @@ struct ElbowReach {
 template <class S>
 [[gnu::noinline]] ElbowReach<S> elbow_reach(const Geometry<S>& g,
                                             const V3<S>& wrist_target) noexcept {
+  return band_reach(g, wrist_target, S(2) * (g.elbow.k0 - g.elbow.form.rho),
+                    S(2) * (g.elbow.k0 + g.elbow.form.rho));
+}
+
+/// Whether some q1 in its range puts `point` at a squared distance from the shoulder (with
+/// joint 1 undone) inside [band_lo, band_hi] [m^2]: elbow_reach's closed form for any band.
+template <class S>
+ElbowReach<S> band_reach(const Geometry<S>& g, const V3<S>& point, S band_lo, S band_hi) noexcept {
   const V3<S>& h = g.h[0];
+  const V3<S>& wrist_target = point;
   const V3<S> u = wrist_target - g.p[0];
   const V3<S> v = g.shoulder - g.p[0];
   const S hu = h.dot(u);
@@ -446,15 +596,35 @@ template <class S>
   }
   const S d2_min = a - S(2) * r * cos_max;
   const S d2_max = a - S(2) * r * cos_min;
-  const S band_hi = S(2) * (g.elbow.k0 + g.elbow.form.rho);
-  const S band_lo = S(2) * (g.elbow.k0 - g.elbow.form.rho);
   if (d2_min > band_hi) {
-    return {false, at_max};  // too far for every q1: the q1 that comes nearest
+    return {false, at_max, a, r, theta0};  // too far for every q1: the q1 that comes nearest
   }
   if (d2_max < band_lo) {
-    return {false, at_min};  // too close for every q1
+    return {false, at_min, a, r, theta0};  // too close for every q1
   }
-  return {true, at_max};
+  return {true, at_max, a, r, theta0};
+}
+
+/// What an answer that does not solve the target can prove (the status it may claim).
+enum class Unreachable : std::uint8_t {
+  kUnproven,  ///< some in-limit configuration might reach it: the search gave up
+  kPose,      ///< the wrist centre it fixes is beyond the elbow (q4 in limits) for every q1
+  kPosition,  ///< and the position too: no wrist centre within the tool length of it is reachable
+};
+
+/// The proof, in closed form: the wrist centre against the elbow's in-limit band, and the
+/// tool point against that band widened by the wrist-to-tool length.
+template <class S>
+Unreachable prove_unreachable(const Geometry<S>& g, const WristTarget<S>& t,
+                              const V3<S>& position) noexcept {
+  if (band_reach(g, t.wrist, g.elbow_d2_lo, g.elbow_d2_hi).reachable) {
+    return Unreachable::kUnproven;
+  }
+  const S tool = math::norm(g.tool_from_wrist);
+  const S lo = math::max(S(0), S(math::sqrt(g.elbow_d2_lo) - tool));
+  const S hi = math::sqrt(g.elbow_d2_hi) + tool;
+  return band_reach(g, position, lo * lo, hi * hi).reachable ? Unreachable::kPose
+                                                             : Unreachable::kPosition;
 }
 
 }  // namespace teleop::kinematics::tiago_ik_detail

@@ -4,16 +4,20 @@
 // resolved by a bounded, deterministic 1-D search over q1 that starts at the previous q1:
 //   1. warm: the branch q_prev is on, at q1 = q_prev[0] (one branch's work);
 //   2. local: that branch at q1 = q_prev[0] +- k * 0.015 rad, k = 1..8; the first feasible
-//      step is bisected back toward q_prev[0] (q1 moves no more than it must);
-//   3. scan: 129 q1 samples over the whole range in coarse-to-fine (bit-reversed) order, all
-//      8 branches each (a subtree is cut as soon as its elbow or shoulder fails); cold: the
-//      nearest feasible branch of the first sample that has one; warm: the feasible answer
-//      nearest q_prev over all samples;
-//   4. refine (tiago_ik_refine.hpp): when no sample is feasible, golden-section maximisation
-//      of the score of the best local maxima (per branch, along the grid) finds windows
-//      narrower than a step;
+//      step is pulled back toward q_prev[0] by false position (q1 moves no more than it must);
+//   3. scan: 129 q1 samples over the q1 the elbow reaches (tiago_ik_q1_grid.hpp) in
+//      coarse-to-fine (bit-reversed) order, then a few special q1 (interval ends, q4 at a
+//      limit), all 8 branches each (a subtree is cut as soon as its elbow or shoulder
+//      fails); cold: the nearest feasible branch of the first sample that has one; warm: the
+//      feasible answer nearest q_prev over all samples;
+//   3b. singular (tiago_ik_singular.hpp): q1 moved onto the wrist singularity of the arm
+//      branches that came nearest it, q5 / q7 split inside the limits, the answer polished;
+//   4. refine (tiago_ik_refine.hpp): when nothing is feasible yet, golden-section maximisation
+//      of the score of the best ranked (sample, branch) pairs finds windows narrower than a
+//      step;
 //   5. nearest pose: when nothing is feasible, a fixed number of DLS iterations from the
-//      best candidate (kOutOfReach or kOrientationUnreachable).
+//      best candidate. An unsolved answer is kOutOfReach / kOrientationUnreachable only when
+//      the closed form proves it (prove_unreachable), else kNotFound.
 // Every loop has a compile-time or configured bound; there is no randomness. Each stage is
 // cut into small steps that read and write only a caller-owned TiagoIkJob (tiago_ik_job.hpp),
 // so that a solve can stop after any step and continue on a later call with the same bits.
@@ -30,6 +34,7 @@
 #include "firmware/kinematics/tiago_ik_detail.hpp"
 #include "firmware/kinematics/tiago_ik_job.hpp"
 #include "firmware/kinematics/tiago_ik_refine.hpp"
+#include "firmware/kinematics/tiago_ik_singular.hpp"
 
 namespace teleop::kinematics::tiago_ik_detail {
 
@@ -55,13 +60,24 @@ class Search {
       n *= 2;
     }
     config_.scan_intervals = n;
-    step_ = (geo_.hi[0] - geo_.lo[0]) / math::from_double<S>(config_.scan_intervals);
     band_ = math::from_double<S>(config_.limit_band_rad);
     warm_jump_ = math::from_double<S>(config_.warm_jump_rad);
     local_step_ = math::from_double<S>(config_.local_step_rad);
     golden_ratio_ = math::from_double<S>(0.61803398874989485);
+    pull_tolerance_ =
+        local_step_ /
+        math::from_double<S>(static_cast<double>(1 << math::clamp(config_.bisection_steps, 0, 30)));
+    tenth_ = math::from_double<S>(0.1);
+    pull_window_ = math::max(pull_tolerance_, S(band_ / S(8)));
+    pull_aim_ = pull_window_ / S(2);
+    geo_.slack = tol_.orientation_rad * math::from_double<S>(config_.slack_fraction);
+    geo_.shoulder_slack = geo_.slack * geo_.slack;
     dls_ = DlsConfig<S>{config_.dls_iterations, math::from_double<S>(0.02),
                         math::from_double<S>(0.1), math::from_double<S>(0.2)};
+    polish_ = DlsConfig<S>{config_.polish_iterations, math::from_double<S>(1e-3),
+                           math::from_double<S>(0.1), math::from_double<S>(0.05)};
+    singular_sin2_ = math::square(math::from_double<S>(config_.singular_sin));
+    polish_window_ = math::from_double<S>(config_.polish_window_rad);
   }
 
   const ChainKinematics<S, 7>& chain() const noexcept { return chain_; }
@@ -79,8 +95,10 @@ class Search {
       case Stage::kRank:
         return j.sample_.next == 0 ? kElbowUnits : kHalfUnits;
       case Stage::kGolden:
+      case Stage::kSingular:
         return j.golden_.step < 0 ? 2 : 1;
       case Stage::kNearest:
+      case Stage::kPolish:
         return kDlsIterationUnits;
       case Stage::kIdle:
       case Stage::kWarm:
@@ -105,6 +123,16 @@ class Search {
         return Refine<S>::rank_step(*this, j);
       case Stage::kGolden:
         return Refine<S>::golden_step(*this, j);
+      case Stage::kSingular:
+        if constexpr (kFullSearch) {
+          return Singular<S>::step(*this, j);
+        }
+        break;
+      case Stage::kPolish:
+        if constexpr (kFullSearch) {
+          return Singular<S>::polish_step(*this, j);
+        }
+        break;
       case Stage::kNearest:
         return nearest_step(j);
       case Stage::kIdle:
@@ -117,12 +145,18 @@ class Search {
   // TiagoArmIk::conclude ends a search with warm_step, finish and settle; Refine is stage 4.
   friend class ::teleop::kinematics::TiagoArmIk<S>;
   friend struct Refine<S>;
+  friend struct Singular<S>;
 
   static constexpr int kMaxGrid = 128;  ///< largest scan_intervals the grid indices hold
+  /// float and double: the elbow intervals, stage 3b, the polishes and the full ranking are
+  /// compiled in (their configuration turns them on). Fixed point (the microcontroller)
+  /// leaves them out: they would cost about 17 KB of the M3's flash, for a search its work
+  /// budget cuts short anyway.
+  static constexpr bool kFullSearch = !math::ScalarTraits<S>::kIsFixedPoint;
 
-  /// q1 at grid index k of 0..scan_intervals.
-  S grid_q1(int k) const noexcept {
-    return k >= config_.scan_intervals ? geo_.hi[0] : geo_.lo[0] + step_ * S(k);
+  /// q1 at grid index k of 0..scan_intervals (of the job's grid, tiago_ik_q1_grid.hpp).
+  S grid_q1(const Job& j, int k) const noexcept {
+    return tiago_ik_detail::grid_q1(j.grid_, k, config_.scan_intervals);
   }
 
   // ---- Stage steps. Each is one slice-able step of the search; together they are the
@@ -143,6 +177,7 @@ class Search {
     }
     // Out of the elbow's reach for every q1 (closed form): straight to the nearest pose.
     const ElbowReach<S> reach = elbow_reach(geo_, j.target_.wrist);
+    j.elbow_ = reach;
     if (!reach.reachable) {
       if (j.tracking_) {
         return begin_nearest(j, j.warm_);
@@ -192,12 +227,17 @@ class Search {
     const S sign = j.side_ == 0 ? S(1) : S(-1);
     const S from = j.seed_[0] + sign * local_step_ * S(j.k_ - 1);
     const S q1 = j.seed_[0] + sign * local_step_ * S(j.k_);
+    bool other_side = true;
     if (!(q1 > geo_.hi[0] || q1 < geo_.lo[0])) {
       const Candidate<S> c = solve_branch(geo_, j.target_, q1, j.warm_.branch, j.seed_);
       ++j.spent_;
+      // The first step up qualifies and the score, linear in q1 over a step (one limit
+      // active), falls the other way below the band: the step down cannot qualify.
+      other_side = !(j.k_ == 1 && j.side_ == 0 && j.warm_.feasible() &&
+                     S(j.warm_.score() + j.warm_.score() - c.score()) < band_);
       if (c.feasible() && max_step(c.q, j.seed_) <= warm_jump_ &&
           (!(c.score() < band_) || !j.warm_.feasible())) {
-        const Candidate<S> p = pull_toward(j, c, from);
+        const Candidate<S> p = pull_toward(j, c, from, j.warm_.score(), j.k_ == 1);
         const S d = distance2(p.q, j.seed_);
         if (!j.have_ || d < j.best_d_) {
           j.found_ = p;
@@ -206,7 +246,7 @@ class Search {
         }
       }
     }
-    if (j.side_ == 0) {
+    if (j.side_ == 0 && (other_side || !j.have_)) {
       j.side_ = 1;
       return;
     }
@@ -236,17 +276,26 @@ class Search {
     j.have_ = false;
     j.best_d_ = S(0);
     j.sample_.all = {};
-    j.k_ = -1;
     j.stage_ = Stage::kScan;
+    full_q1_grid(geo_, config_.scan_intervals, j.grid_);
+    if constexpr (kFullSearch) {
+      if (config_.elbow_intervals) {
+        elbow_q1_grid(geo_, j.elbow_, config_.scan_intervals, j.grid_);
+      }
+    }
+    j.k_ = -1;  // q_prev[0], then the grid (k = 0..n), then its extra points
+    Singular<S>::reset(*this, j);
     next_scan_sample(j);
   }
 
   void next_scan_sample(Job& j) const noexcept {
     const int n = config_.scan_intervals;
-    if (j.k_ > n || j.spent_ >= config_.max_evaluations) {
+    if (j.k_ > n + j.grid_.extra_count || j.spent_ >= config_.max_evaluations) {
       return end_scan(j);
     }
-    begin_sample(j, j.k_ < 0 ? j.seed_[0] : grid_q1(bit_reversed(j.k_, n)));
+    begin_sample(j, j.k_ > n   ? j.grid_.extra[static_cast<std::size_t>(j.k_ - n - 1)]
+                    : j.k_ < 0 ? j.seed_[0]
+                               : grid_q1(j, bit_reversed(j.k_, n)));
   }
 
   void scan_step(Job& j) const noexcept {
@@ -265,6 +314,8 @@ class Search {
           j.best_d_ = d;
           j.have_ = true;
         }
+      } else if (kFullSearch && config_.singular_candidates > 0) {
+        Singular<S>::track(*this, j, c);
       }
     }
     if (j.have_ && !j.tracking_) {
@@ -278,7 +329,12 @@ class Search {
     if (j.have_) {
       return finish(j, j.found_.q);
     }
-    Refine<S>::begin(*this, j);  // stage 4 (tiago_ik_refine.hpp)
+    // Stage 3b (tiago_ik_singular.hpp), then stage 4 (tiago_ik_refine.hpp).
+    if constexpr (kFullSearch) {
+      Singular<S>::next(*this, j);
+    } else {
+      Refine<S>::begin(*this, j);
+    }
   }
 
   /// 5. Nothing exact inside the limits: a fixed number of DLS iterations (joint limits
@@ -351,22 +407,51 @@ class Search {
                                        half_index(half), j.seed_, j.sample_.all);
   }
 
-  /// Moves a feasible answer's q1 back toward `from` (infeasible for its branch) by bisection,
-  /// keeping a score of min(limit band, its score): q1 moves no further than it must.
-  Candidate<S> pull_toward(Job& j, const Candidate<S>& feasible, S from) const noexcept {
+  /// Moves a feasible answer's q1 back toward `from` (where its branch does not qualify) by
+  /// false position (Illinois) on score - keep, keep = min(limit band, its score), down to
+  /// the precision bisection_steps halvings of a local step would give: q1 moves no further
+  /// than it must. The score is about linear in q1 over a local step (one limit is
+  /// active), so one or two evaluations usually do. `from_score`: the branch's score at
+  /// `from` when known (has_from), else the first step bisects.
+  Candidate<S> pull_toward(Job& j, const Candidate<S>& feasible, S from, S from_score,
+                           bool has_from) const noexcept {
     const S keep = math::min(band_, feasible.score());
     Candidate<S> best = feasible;
     S in = feasible.q[0];
     S out = from;
+    // Aimed a little inside the band's edge, and done once within pull_window_ of it.
+    S g_in = feasible.score() - keep - pull_aim_;
+    S g_out = from_score - keep - pull_aim_;
+    bool slope = has_from && g_out < S(0);
+    int last = 0;  // the side the previous step moved: +1 in, -1 out
     for (int i = 0; i < config_.bisection_steps; ++i) {
-      const S mid = (in + out) / S(2);
-      const Candidate<S> c = solve_branch(geo_, j.target_, mid, feasible.branch, j.seed_);
+      if (!(math::abs(in - out) > pull_tolerance_) || !(g_in + pull_aim_ > pull_window_)) {
+        break;
+      }
+      S x = (in + out) / S(2);
+      if (slope && g_in - g_out > S(0)) {
+        // Kept off the ends by a tenth of the bracket so that a bad slope still shrinks it.
+        const S t = math::clamp(S(g_in / (g_in - g_out)), tenth_, S(S(1) - tenth_));
+        x = in + (out - in) * t;
+      }
+      const Candidate<S> c = solve_branch(geo_, j.target_, x, feasible.branch, j.seed_);
       ++j.spent_;
       if (c.feasible() && !(c.score() < keep)) {
         best = c;
-        in = mid;
+        in = x;
+        g_in = c.score() - keep - pull_aim_;
+        if (last > 0) {
+          g_out /= S(2);
+        }
+        last = 1;
       } else {
-        out = mid;
+        out = x;
+        g_out = c.score() - keep - pull_aim_;
+        slope = slope || g_out < S(0);
+        if (last < 0) {
+          g_in /= S(2);
+        }
+        last = -1;
       }
     }
     return best;
@@ -378,6 +463,14 @@ class Search {
     r.q = q;
     pose_error(chain_, q, j.goal_, r.position_error_m, r.orientation_error_rad);
     r.status = classify(r.position_error_m, r.orientation_error_rad, tol_);
+    if (r.status != IkStatus::kSolved) {
+      // Unreachable only when the closed form proves it (a search that gave up proves nothing).
+      const Unreachable proof = prove_unreachable(geo_, j.target_, j.goal_.translation);
+      if (proof == Unreachable::kUnproven ||
+          (r.status == IkStatus::kOutOfReach && proof != Unreachable::kPosition)) {
+        r.status = IkStatus::kNotFound;
+      }
+    }
     j.stage_ = Stage::kDone;
   }
 
@@ -400,12 +493,18 @@ class Search {
   Geometry<S> geo_;
   TiagoIkConfig config_;
   IkTolerance<S> tol_;
-  S step_{};
   S band_{};
   S warm_jump_{};
   S local_step_{};
   S golden_ratio_{};
+  S pull_tolerance_{};  ///< the pull's precision: a local step halved bisection_steps times
+  S tenth_{};
+  S pull_window_{};  ///< a pulled answer's score within this above the band's edge is taken
+  S pull_aim_{};     ///< the false position aims this far above the edge
   DlsConfig<S> dls_{};
+  DlsConfig<S> polish_{};  ///< the singular stage's polish: light damping, small steps
+  S singular_sin2_{};
+  S polish_window_{};
 };
 
 }  // namespace teleop::kinematics::tiago_ik_detail
