@@ -84,9 +84,12 @@ std::string VideoWriter::open(const std::string& path, int width, int height, in
   if ((format_->oformat->flags & AVFMT_GLOBALHEADER) != 0) {
     encoder_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   }
+  // One encoder thread: frame threads made the bytes depend on the machine's load (seen
+  // once in 6 runs of the same frames on a busy machine); one thread is repeatable.
+  encoder_->thread_count = 1;
   if (codec_ == "libx264") {
     // veryfast: a run's video costs about as much as drawing it; CRF 23 is x264's default
-    // quality. Bit-exact output for the same frames (x264 is deterministic).
+    // quality.
     av_opt_set(encoder_->priv_data, "preset", "veryfast", 0);
     av_opt_set(encoder_->priv_data, "crf", "23", 0);
   } else {
