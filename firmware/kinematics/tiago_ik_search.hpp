@@ -124,13 +124,11 @@ class Search {
       case Stage::kGolden:
         return Refine<S>::golden_step(*this, j);
       case Stage::kSingular:
-        if constexpr (kFullSearch) {
-          return Singular<S>::step(*this, j);
-        }
-        break;
       case Stage::kPolish:
+        // Compiled out in fixed point (the M3's flash): there neither stage is entered.
         if constexpr (kFullSearch) {
-          return Singular<S>::polish_step(*this, j);
+          return j.stage_ == Stage::kSingular ? Singular<S>::step(*this, j)
+                                              : Singular<S>::polish_step(*this, j);
         }
         break;
       case Stage::kNearest:
