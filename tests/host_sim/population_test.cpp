@@ -67,18 +67,7 @@ TEST(Population, SameParticipantSamePerson_OthersDiffer) {
 }
 
 std::string measures_of(const std::string& dir) {
-  std::string s;
-  std::FILE* f = std::fopen((dir + "/measures.json").c_str(), "rb");
-  if (f == nullptr) {
-    return s;
-  }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    s.append(buf, n);
-  }
-  std::fclose(f);
-  return s;
+  return recording::read_bytes(dir + "/measures.json");
 }
 
 double number_after(const std::string& json, const std::string& key) {

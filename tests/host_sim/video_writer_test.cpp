@@ -35,21 +35,6 @@ std::vector<unsigned char> solid(unsigned char b, unsigned char g, unsigned char
   return px;
 }
 
-std::string bytes_of(const std::string& path) {
-  std::string out;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    return out;
-  }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    out.append(buf, n);
-  }
-  std::fclose(f);
-  return out;
-}
-
 struct Decoded {
   std::string codec;
   int width = 0;
@@ -138,9 +123,9 @@ TEST(VideoWriter, SameFramesGiveTheSameBytes) {
     }
     ASSERT_EQ(v.close(), "");
   }
-  const std::string a = bytes_of(dir + "/a.mp4");
+  const std::string a = recording::read_bytes(dir + "/a.mp4");
   EXPECT_FALSE(a.empty());
-  EXPECT_EQ(a, bytes_of(dir + "/b.mp4"));
+  EXPECT_EQ(a, recording::read_bytes(dir + "/b.mp4"));
 }
 
 TEST(VideoWriter, OneLineErrors_WhenItCannotWrite) {
